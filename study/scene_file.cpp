@@ -18,6 +18,7 @@
 
 #include "engine/initial.hpp"
 #include "engine/stability.hpp"
+#include "study/frames_file.hpp"
 
 namespace pneumap {
 
@@ -111,139 +112,6 @@ std::string unknown_key_message(std::string_view name, const KeyList& allowed) {
   for (std::string_view k : allowed)
     if (edit_distance(name, k) <= 2) return fmt::format("unknown key (did you mean '{}'?)", k);
   return fmt::format("unknown key (expected one of: {})", fmt::join(allowed, ", "));
-}
-
-// ---------------------------------------------------------------------------
-// frames.csv
-
-struct FrameRow {
-  ParticleInit p;
-  long long id = 0;
-  int line = 0;
-};
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
-
-std::vector<std::string_view> split_csv(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(trim(line.substr(start, comma - start)));
-    if (comma == std::string_view::npos) return fields;
-    start = comma + 1;
-  }
-}
-
-template <class T>
-bool parse_field(std::string_view text, T& out) {
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);  // from_chars refuses '+'
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-  if (ec != std::errc() || end != text.data() + text.size()) return false;
-  if constexpr (std::is_floating_point_v<T>) return std::isfinite(out);
-  return true;
-}
-
-constexpr const char* frame_columns[] = {"t", "id", "x", "y", "vx", "vy", "omega"};
-constexpr std::size_t max_row_errors = 20;  // a broken file should not flood the terminal
-
-// Where each of frame_columns is in a row, and how many fields a row has
-// (extra columns are allowed: spec/interface.md lets formats grow).
-struct FrameColumns {
-  std::size_t index[std::size(frame_columns)] = {};
-  std::size_t fields = 0;
-};
-
-std::optional<FrameColumns> frame_header(std::string_view header, const std::string& path,
-                                         std::vector<InputError>& errors) {
-  const std::vector<std::string_view> names = split_csv(header);
-  FrameColumns columns;
-  columns.fields = names.size();
-  for (std::size_t c = 0; c < std::size(frame_columns); ++c) {
-    const char* column = frame_columns[c];
-    const auto it = std::find(names.begin(), names.end(), column);
-    if (it == names.end()) {
-      errors.push_back({path, 1, "",
-                        fmt::format("the header has no column '{}' (expected t,id,x,y,vx,vy,omega)", column)});
-      return std::nullopt;
-    }
-    columns.index[c] = static_cast<std::size_t>(it - names.begin());
-  }
-  return columns;
-}
-
-// One data row; nullopt (and an error message) when it is malformed.
-std::optional<FrameRow> frame_row(std::string_view text, const FrameColumns& columns, double& t,
-                                  std::string& problem) {
-  const std::vector<std::string_view> fields = split_csv(text);
-  if (fields.size() != columns.fields) {
-    problem = fmt::format("expected {} fields, got {}", columns.fields, fields.size());
-    return std::nullopt;
-  }
-  FrameRow row;
-  double* targets[] = {&t, nullptr, &row.p.x, &row.p.y, &row.p.vx, &row.p.vy, &row.p.omega};
-  for (std::size_t c = 0; c < std::size(frame_columns); ++c) {
-    const std::string_view field = fields[columns.index[c]];
-    const bool ok = targets[c] ? parse_field(field, *targets[c]) : parse_field(field, row.id) && row.id >= 0;
-    if (!ok) {
-      problem = fmt::format("{} '{}' is not a {}", frame_columns[c], field,
-                            targets[c] ? "finite number" : "particle id (a whole number >= 0)");
-      return std::nullopt;
-    }
-  }
-  return row;
-}
-
-// Rows of the last frame (the largest t; frames are in time order, so this is
-// the final block) sorted by id, with their line numbers. Problems go to `errors`.
-std::vector<FrameRow> read_last_frame_rows(const std::string& path, std::vector<InputError>& errors) {
-  std::ifstream in(path);
-  if (!in) {
-    errors.push_back({path, 0, "", "cannot open the frames file"});
-    return {};
-  }
-  std::string text;
-  if (!std::getline(in, text)) {
-    errors.push_back({path, 0, "", "empty file (expected a header t,id,x,y,vx,vy,omega)"});
-    return {};
-  }
-  const auto columns = frame_header(text, path, errors);
-  if (!columns) return {};
-
-  std::vector<FrameRow> last;
-  double last_t = -std::numeric_limits<double>::infinity();
-  std::size_t bad_rows = 0;
-  for (int line = 2; std::getline(in, text); ++line) {
-    if (trim(text).empty()) continue;
-    double t = 0;
-    std::string problem;
-    std::optional<FrameRow> row = frame_row(text, *columns, t, problem);
-    if (!row) {
-      if (++bad_rows <= max_row_errors) errors.push_back({path, line, "", problem});
-      continue;
-    }
-    row->line = line;
-    if (t > last_t) {  // a new frame starts: the earlier ones are not needed
-      last.clear();
-      last_t = t;
-    }
-    if (t == last_t) last.push_back(*row);
-  }
-  if (bad_rows > max_row_errors)
-    errors.push_back({path, 0, "", fmt::format("{} more bad rows not shown", bad_rows - max_row_errors)});
-  if (last.empty() && bad_rows == 0) errors.push_back({path, 0, "", "no particle rows after the header"});
-
-  std::sort(last.begin(), last.end(), [](const FrameRow& a, const FrameRow& b) { return a.id < b.id; });
-  for (std::size_t i = 1; i < last.size(); ++i)
-    if (last[i].id == last[i - 1].id)
-      errors.push_back({path, last[i].line, "",
-                        fmt::format("particle id {} appears twice in the last frame (also line {})", last[i].id,
-                                    last[i - 1].line)});
-  return last;
 }
 
 // ---------------------------------------------------------------------------
