@@ -32,6 +32,7 @@ configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/pneumap/versi
 
 add_subdirectory(engine)
 add_subdirectory(db)
+add_subdirectory(classifiers)
 add_subdirectory(study)
 
 add_executable(pneumap study/main.cpp)

@@ -2,4 +2,4 @@ file(GLOB PNEUMAP_STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 list(REMOVE_ITEM PNEUMAP_STUDY_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(pneumap_study STATIC ${PNEUMAP_STUDY_SOURCES})
 target_include_directories(pneumap_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(pneumap_study PUBLIC pneumap_engine pneumap_db yaml-cpp fmt::fmt)
+target_link_libraries(pneumap_study PUBLIC pneumap_engine pneumap_db pneumap_classifiers yaml-cpp fmt::fmt)

@@ -1,0 +1,52 @@
+#pragma once
+// The concentration statistics of one frame, from positions (and the axial
+// velocity) alone. Shares are fractions of the frame's particles; lengths
+// are in pipe diameters D unless named otherwise.
+
+#include <vector>
+
+#include "classifiers/frames.hpp"
+
+namespace pneumap {
+
+struct FrameStatistics {
+  double t = 0;
+  int particles = 0;
+
+  // Profiles: particles per bin; each sums to `particles`.
+  std::vector<double> axial_profile;       // bins one pipe diameter long, around the periodic end
+  std::vector<double> transverse_profile;  // bins about one particle diameter across, from y = 0
+  double axial_cv = 0;          // standard deviation / mean of the axial profile
+  double axial_cv_excess = 0;   // sqrt(max(0, cv^2 - 1/mean)): the part beyond Poisson scatter
+  double centroid_height = 0;   // mean (y - d/2) / (D - d): 0 on the wall at y = 0, 1 on the other, 0.5 uniform
+  double mean_axial_velocity = 0;  // m/s, the solids' mean vx
+
+  // Dense regions (dense_regions.hpp).
+  int regions = 0;
+  double dense_share = 0;             // in any dense region
+  double largest_region_share = 0;
+  double region_length = 0;           // mean over the regions, / D
+  double region_height = 0;           // mean over the regions, / D
+  double spanning_share = 0;          // in regions that span the cross-section
+  double largest_spanning_share = 0;  // in the largest region that spans it
+
+  // Horizontal pipes: what lies on the lower wall (wall_bed.hpp).
+  int heaps = 0;              // dense regions on the lower wall, taller than a layer, not spanning
+  double heap_share = 0;
+  double heap_cover = 0;      // the heaps' summed length / pipe length
+  double bed_share = 0;       // on the lower wall or joined to it through contacts
+  double layer_share = 0;     // in the bed but not in a heap or a spanning region
+  double layer_cover = 0;     // layer particles touching the wall x d / pipe length
+  double layer_thickness = 0; // mean top of the layer over the bins it is in, / d
+
+  // Suspension: neither in a dense region nor in the bed.
+  double suspended_share = 0;
+  double suspension_centroid = 0;  // as centroid_height, of the suspended particles; NaN when none
+
+  std::vector<long long> dense_ids;  // sorted ids of the particles in dense regions
+};
+
+// Throws std::invalid_argument when a particle lies outside the pipe.
+FrameStatistics frame_statistics(const Frame& frame, const PipeGeometry& pipe);
+
+}  // namespace pneumap
