@@ -13,12 +13,14 @@
 #include <cstdio>
 #include <exception>
 #include <fmt/format.h>
+#include <optional>
 #include <string>
 #include <unistd.h>
 
 #include "engine/initial.hpp"
 #include "pneumap/version.hpp"
 #include "db/database.hpp"
+#include "study/classify_frames.hpp"
 #include "study/query_output.hpp"
 #include "study/runner.hpp"
 #include "study/study_file.hpp"
@@ -40,10 +42,19 @@ int cmd_check(const std::string& scene_path) {
   return exit_done;
 }
 
-int cmd_sim(const std::string& scene_path, const std::string& out, bool quiet) {
+int cmd_sim(const std::string& scene_path, const std::string& out, bool quiet, const std::optional<double>& classify_from) {
   const pneumap::SceneParams s = pneumap::load_scene(scene_path);
+  if (classify_from && *classify_from >= s.time.duration) {
+    std::fprintf(stderr, "error: --classify-from: %g s is not before the end of %s (time.duration %g s)\n",
+                 *classify_from, scene_path.c_str(), s.time.duration);
+    return exit_bad_input;
+  }
   const auto particles = pneumap::place_particles(s);
-  const pneumap::SimResult r = pneumap::run_scene(s, particles, {out, quiet});
+  pneumap::SimOptions so;
+  so.out_dir = out;
+  so.quiet = quiet;
+  so.classify_from = classify_from;
+  const pneumap::SimResult r = pneumap::run_scene(s, particles, so);
   if (r.unstable) {
     std::fprintf(stderr, "unstable: %s: %s (status written to %s/summary.json)\n", scene_path.c_str(),
                  r.reason.c_str(), out.c_str());
@@ -51,6 +62,16 @@ int cmd_sim(const std::string& scene_path, const std::string& out, bool quiet) {
   }
   if (!quiet && isatty(STDERR_FILENO))
     std::fprintf(stderr, "done: %ld steps in %.2f s wall; %s/summary.json\n", r.steps, r.wall_seconds, out.c_str());
+  if (r.classification) std::printf("%s\n", r.classification->regime.c_str());
+  return exit_done;
+}
+
+int cmd_classify(const std::string& frames_path, const std::string& scene_path, const std::optional<double>& from,
+                 bool json) {
+  const pneumap::SceneParams s = pneumap::load_scene(scene_path);
+  const pneumap::Classification c = pneumap::classify_frames_file(
+      frames_path, pneumap::pipe_geometry(s), from ? *from : pneumap::default_classify_from(s));
+  std::fputs((json ? pneumap::classification_json(c) : pneumap::classification_text(c)).c_str(), stdout);
   return exit_done;
 }
 
@@ -98,6 +119,10 @@ int main(int argc, char** argv) {
   sim->add_option("scene", scene_path, "scene file (spec/scene.md)")->required();
   sim->add_option("--out", out_dir, "output folder for summary.json, frames.csv, ParaView files")->required();
   sim->add_flag("--quiet", quiet, "no progress display");
+  std::optional<double> sim_classify_from;
+  sim->add_option("--classify-from", sim_classify_from,
+                  "label the frames at t >= T0 s; the regime goes into summary.json and stdout")
+      ->check(CLI::NonNegativeNumber);
 
   CLI::App* check = app.add_subcommand("check", "validate a scene and print its stability figures");
   check->add_option("scene", scene_path, "scene file")->required();
@@ -109,6 +134,15 @@ int main(int argc, char** argv) {
   run->add_option("--db", db_path, "database (default results/<study>.sqlite)");
   run->add_option("-j,--jobs", jobs, "parallel cases (default: the core count)")->check(CLI::NonNegativeNumber);
   run->add_flag("--quiet", quiet, "no progress and no per-case lines");
+  std::string frames_path;
+  std::optional<double> classify_from;
+  bool json = false;
+  CLI::App* classify = app.add_subcommand("classify", "label recorded frames with a flow regime");
+  classify->add_option("frames", frames_path, "frames.csv (spec/interface.md)")->required();
+  classify->add_option("--scene", scene_path, "the scene the frames were recorded in (its pipe)")->required();
+  classify->add_option("--from", classify_from, "classify frames at t >= T0 s (default: the scene's gas.start)")
+      ->check(CLI::NonNegativeNumber);
+  classify->add_flag("--json", json, "print the label, confidence and every statistic as JSON");
   CLI::App* query = app.add_subcommand("query", "read-only SQL against a result database; CSV on stdout");
   query->add_option("--db", db_path, "the database")->required();
   query->add_option("sql", sql, "SQL (default: a table of runs and labels)");
@@ -125,8 +159,9 @@ int main(int argc, char** argv) {
     return exit_done;
   }
   try {
-    if (*sim) return cmd_sim(scene_path, out_dir, quiet);
+    if (*sim) return cmd_sim(scene_path, out_dir, quiet, sim_classify_from);
     if (*check) return cmd_check(scene_path);
+    if (*classify) return cmd_classify(frames_path, scene_path, classify_from, json);
     if (*query) return cmd_query(db_path, sql, format);
     if (*run) return cmd_run(study_path, db_path, jobs, quiet);
   } catch (const pneumap::SceneInputError& e) {

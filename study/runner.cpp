@@ -4,8 +4,10 @@
 #include <atomic>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -15,6 +17,7 @@
 #include "db/database.hpp"
 #include "engine/initial.hpp"
 #include "pneumap/version.hpp"
+#include "study/classify_frames.hpp"
 #include "study/sim_run.hpp"
 
 namespace pneumap {
@@ -64,6 +67,27 @@ std::vector<std::pair<std::string, std::string>> expected_of(const Study& s) {
       if (match) out.emplace_back(c.key, e.regime);
     }
   return out;
+}
+
+// The case's resolved scene beside its outputs, so that its frames can be
+// classified again (`pneumap classify frames.csv --scene scene.yaml`) or
+// the case rerun on its own (`pneumap sim scene.yaml`).
+void write_scene_file(const std::string& dir, const StudyCase& c) {
+  fs::create_directories(dir);
+  std::ofstream f(fs::path(dir) / "scene.yaml");
+  f << "# case " << c.key << " of a study, as run\n" << scene_text(c.scene_yaml) << "\n";
+  if (!f) throw std::runtime_error("cannot write " + (fs::path(dir) / "scene.yaml").string());
+}
+
+// The label into labels; the window's statistics into metrics (a figure
+// that has no value, such as the persistence of no cluster, is left out);
+// the per-frame statistics into series.
+void add_classification(const Classification& c, RunResult& result) {
+  result.labels.push_back({classifier_name, classifier_version, c.regime, c.confidence});
+  for (const auto& [name, value] : c.statistics)
+    if (std::isfinite(value)) result.metrics.emplace_back(name, value);
+  for (const Classification::Point& p : c.series)
+    if (std::isfinite(p.value)) result.series.push_back({p.name, p.t, p.value});
 }
 
 }  // namespace
@@ -133,15 +157,18 @@ RunSummary run_study(const Study& study, const RunOptions& opt) {
       so.out_dir = (out_root / folder_of(c.key)).string();
       so.quiet = true;
       so.cancel = opt.cancel;
+      so.classify_from = study.classify_from ? *study.classify_from : default_classify_from(c.scene);
       ++running;
       bool cancelled = false;
       try {
+        write_scene_file(so.out_dir, c);
         const SimResult r = run_scene(c.scene, place_particles(c.scene), so);
         cancelled = r.cancelled;
         result.status = r.unstable ? "unstable" : "done";
         result.message = r.reason;
         result.wall_seconds = r.wall_seconds;
         result.metrics = r.metrics;
+        if (r.classification) add_classification(*r.classification, result);
       } catch (const std::exception& e) {
         result.status = "failed";
         result.message = e.what();

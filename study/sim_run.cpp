@@ -7,6 +7,7 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "engine/simulation.hpp"
@@ -15,6 +16,7 @@
 #include "json_writer.hpp"
 #include "pneumap/version.hpp"
 #include "progress.hpp"
+#include "study/classify_frames.hpp"
 
 namespace pneumap {
 namespace {
@@ -29,7 +31,7 @@ bool conservative(const SceneParams& s) {
 }
 
 void write_summary(const std::string& path, const SceneParams& s, const Simulation& sim, const StabilityFigures& fig,
-                   double wall_seconds, double energy_drift, bool cancelled) {
+                   double wall_seconds, double energy_drift, bool cancelled, const std::optional<Classification>& c) {
   const double particle_steps = static_cast<double>(sim.size()) * static_cast<double>(sim.steps());
   JsonWriter j;
   j.begin_object();
@@ -84,6 +86,18 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
     j.end_object();
   }
   j.field("neighbour_rebuilds", sim.neighbour_rebuilds());
+  if (c) {
+    j.field("regime", c->regime);
+    j.begin_object("classification");
+    j.field("classifier", classifier_name);
+    j.field("classifier_version", classifier_version);
+    j.field("confidence", c->confidence);
+    j.field("frames", c->frames);
+    j.field("window_start", c->window_start);
+    j.field("window_end", c->window_end);
+    j.field("reason", c->reason);
+    j.end_object();
+  }
   j.field("engine_version", engine_version);
   j.end_object();
   std::ofstream f(path);
@@ -106,11 +120,21 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
   if (s.output.frames) frames = std::make_unique<FramesCsvWriter>((out / "frames.csv").string());
   if (s.output.gas && sim.gas()) gas_csv = std::make_unique<GasCsvWriter>((out / "gas.csv").string());
   if (s.output.vtk) vtk = std::make_unique<VtkWriter>(opt.out_dir, 0.5 * s.particles.diameter);
+  std::optional<RegimeClassifier> classifier;
+  if (opt.classify_from) classifier.emplace(pipe_geometry(s));
+  Frame seen;  // what the classifier sees of a recorded frame
   auto record = [&] {
-    if (frames || vtk) {
+    const bool classify = classifier && sim.time() >= *opt.classify_from - 0.5 * sim.dt();
+    if (frames || vtk || classify) {
       const auto snap = sim.snapshot();
       if (frames) frames->write(sim.time(), snap);
       if (vtk) vtk->write(sim.time(), snap);
+      if (classify) {
+        seen.t = sim.time();
+        seen.particles.clear();
+        for (const ParticleView& p : snap) seen.particles.push_back({p.id, p.x, p.y, p.vx, p.vy});
+        classifier->add(seen);
+      }
     }
     if (sim.gas() && (gas_csv || vtk)) {
       const auto eps = sim.porosity_field();
@@ -152,8 +176,10 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
 
   double drift = std::numeric_limits<double>::quiet_NaN();
   if (lossless && e0 != 0.0 && !sim.watch().unstable) drift = (sim.total_energy() - e0) / std::abs(e0);
-  write_summary((out / "summary.json").string(), s, sim, fig, wall, drift, cancelled);
-  SimResult r{sim.watch().unstable, cancelled, sim.watch().reason, wall, sim.steps(), {}};
+  SimResult r{sim.watch().unstable, cancelled, sim.watch().reason, wall, sim.steps(), {}, {}};
+  // An unstable or cancelled run is no result: it gets no label.
+  if (classifier && classifier->frames() > 0 && !r.unstable && !cancelled) r.classification = classifier->result();
+  write_summary((out / "summary.json").string(), s, sim, fig, wall, drift, cancelled, r.classification);
   const double particle_steps = static_cast<double>(sim.size()) * static_cast<double>(sim.steps());
   r.metrics = {{"wall_seconds", wall},
                {"steps", static_cast<double>(sim.steps())},

@@ -3,10 +3,12 @@
 // frames.csv and the ParaView files into an output folder.
 
 #include <atomic>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "classifiers/regime.hpp"
 #include "engine/params.hpp"
 
 namespace pneumap {
@@ -17,6 +19,10 @@ struct SimOptions {
   // Set from outside (Ctrl-C in a sweep): the run stops at its next chunk
   // of steps and reports cancelled; what it wrote is not a result.
   const std::atomic<bool>* cancel = nullptr;
+  // Classify the recorded frames at t >= this (s): the label goes into
+  // summary.json and SimResult. Frames are fed to the classifier as they
+  // are recorded, whether or not frames.csv is written.
+  std::optional<double> classify_from;
 };
 
 struct SimResult {
@@ -27,6 +33,9 @@ struct SimResult {
   long steps = 0;
   // The summary's figures, name -> value (the study runner's metrics).
   std::vector<std::pair<std::string, double>> metrics;
+  // With SimOptions::classify_from, for a run that finished (not unstable,
+  // not cancelled) and recorded a frame in the window.
+  std::optional<Classification> classification;
 };
 
 // Runs the scene; throws std::runtime_error when an output cannot be written.

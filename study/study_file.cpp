@@ -49,6 +49,7 @@ class StudyReader {
   void read_base_scene(const YAML::Node& scene);
   void read_sweep(const YAML::Node& sweep);
   void read_seeds(const YAML::Node& seeds);
+  int classify_line_ = 0;
   void read_classify(const YAML::Node& classify);
   void read_expect(const YAML::Node& expect);
   void expand();
@@ -158,6 +159,7 @@ void StudyReader::read_classify(const YAML::Node& classify) {
       continue;
     }
     study_.classify_from = v;
+    classify_line_ = line_of(kv.second);
   }
 }
 
@@ -255,6 +257,14 @@ void StudyReader::expand() {
           }
           if (reported.insert(err.format()).second) errors_.push_back(err);
         }
+      }
+      // A window after the end holds no frame to classify.
+      if (study_.classify_from && errors_.empty() && *study_.classify_from >= c.scene.time.duration) {
+        const InputError err{path_, classify_line_, "classify.from",
+                             fmt::format("{:g} s is not before the end of the run (time.duration {:g} s): no frame "
+                                         "would be classified",
+                                         *study_.classify_from, c.scene.time.duration)};
+        if (reported.insert(err.format()).second) errors_.push_back(err);
       }
       study_.cases.push_back(std::move(c));
     }

@@ -22,6 +22,7 @@
 // base scene's own file and line for its own mistakes.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -56,7 +57,9 @@ struct Study {
   std::string spec;  // the study file's text, as stored with the study
   std::vector<std::string> swept_paths;
   std::vector<std::uint64_t> seeds;
-  double classify_from = 0;  // s
+  // Classify each case's frames from this time (s); none: from the case's
+  // gas.start (or 0 without gas).
+  std::optional<double> classify_from;
   std::vector<ExpectedLabel> expect;
   std::vector<StudyCase> cases;
 };

@@ -102,7 +102,8 @@ TEST_F(StudyFile, InlineBaseSceneAndExpectations) {
                                    "  - {gas.velocity: 14, regime: dispersed, source: paper}\n"));
   EXPECT_EQ(s.cases.size(), 2u);
   EXPECT_EQ(s.cases[0].scene.pipe.orientation, Orientation::vertical);
-  EXPECT_DOUBLE_EQ(s.classify_from, 1.0);
+  ASSERT_TRUE(s.classify_from);
+  EXPECT_DOUBLE_EQ(*s.classify_from, 1.0);
   ASSERT_EQ(s.expect.size(), 1u);
   EXPECT_EQ(s.expect[0].regime, "dispersed");
   EXPECT_EQ(s.expect[0].where[0].second, "14");

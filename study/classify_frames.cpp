@@ -1,0 +1,90 @@
+#include "study/classify_frames.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <stdexcept>
+
+#include "study/frames_file.hpp"
+#include "study/json_writer.hpp"
+#include "study/scene_file.hpp"
+
+namespace pneumap {
+
+PipeGeometry pipe_geometry(const SceneParams& s) {
+  PipeGeometry p;
+  p.horizontal = s.pipe.orientation == Orientation::horizontal;
+  p.length = s.pipe.length;
+  p.diameter = s.pipe.diameter;
+  p.particle_diameter = s.particles.diameter;
+  p.periodic = s.pipe.ends == Ends::periodic || (s.pipe.ends == Ends::closed_until_gas && s.gas.enabled);
+  return p;
+}
+
+double default_classify_from(const SceneParams& s) { return s.gas.enabled ? s.gas.start : 0.0; }
+
+Classification classify_frames_file(const std::string& frames_path, const PipeGeometry& pipe, double from) {
+  FramesCsvReader reader(frames_path);
+  RegimeClassifier classifier(pipe);
+  std::vector<InputError> errors;
+  FrameRows rows;
+  Frame frame;
+  double first_t = NAN, last_t = NAN;
+  while (reader.next(rows)) {
+    if (std::isnan(first_t)) first_t = rows.t;
+    last_t = rows.t;
+    if (rows.t < from - 1e-9) continue;  // times are written to 1e-6 s
+    frame.t = rows.t;
+    frame.particles.clear();
+    for (const FrameRow& r : rows.rows) {
+      const ParticleRecord p{r.id, r.p.x, r.p.y, r.p.vx, r.p.vy};
+      if (const std::string why = outside_pipe(p, pipe); !why.empty()) {
+        if (errors.size() < 20) errors.push_back({frames_path, r.line, "", why});
+        continue;
+      }
+      frame.particles.push_back(p);
+    }
+    if (errors.empty()) classifier.add(frame);
+  }
+  errors.insert(errors.begin(), reader.errors().begin(), reader.errors().end());
+  if (errors.empty() && classifier.frames() == 0) {
+    const std::string span = std::isnan(first_t) ? std::string("it has none")
+                                                 : fmt::format("its frames run from t = {:g} to {:g} s", first_t, last_t);
+    errors.push_back({frames_path, 0, "--from", fmt::format("no frame at t >= {:g} s to classify ({})", from, span)});
+  }
+  if (!errors.empty()) throw SceneInputError(std::move(errors));
+  return classifier.result();
+}
+
+std::string classification_text(const Classification& c) {
+  std::string out = fmt::format("classifier: {} {}\nframes: {} (t = {:g} to {:g} s)\n", classifier_name,
+                                classifier_version, c.frames, c.window_start, c.window_end);
+  for (const auto& [name, value] : c.statistics) out += fmt::format("{}: {:.6g}\n", name, value);
+  out += fmt::format("reason: {}\n{}\n", c.reason, c.regime);
+  return out;
+}
+
+std::string classification_json(const Classification& c) {
+  JsonWriter j;
+  j.begin_object();
+  j.field("regime", c.regime);
+  j.field("confidence", c.confidence);
+  j.field("classifier", classifier_name);
+  j.field("classifier_version", classifier_version);
+  j.field("reason", c.reason);
+  j.field("frames", c.frames);
+  j.field("window_start", c.window_start);
+  j.field("window_end", c.window_end);
+  j.begin_object("statistics");
+  for (const auto& [name, value] : c.statistics) j.field(name.c_str(), value);
+  j.end_object();
+  j.begin_array("axial_profile");
+  for (double v : c.mean.axial_profile) j.field(nullptr, v);
+  j.end_array();
+  j.begin_array("transverse_profile");
+  for (double v : c.mean.transverse_profile) j.field(nullptr, v);
+  j.end_array();
+  j.end_object();
+  return j.str();
+}
+
+}  // namespace pneumap
