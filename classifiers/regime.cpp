@@ -200,7 +200,6 @@ Classification RegimeClassifier::result() const {
     c.series.push_back({"dense_regions", f.t, static_cast<double>(f.regions)});
     c.series.push_back({"axial_cv_excess", f.t, f.axial_cv_excess});
     c.series.push_back({"centroid_height", f.t, f.centroid_height});
-    c.series.push_back({"mean_axial_velocity", f.t, f.mean_axial_velocity});
     if (pipe_.horizontal) {
       c.series.push_back({"heap_share", f.t, f.heap_share});
       c.series.push_back({"layer_share", f.t, f.layer_share});

@@ -12,7 +12,7 @@ namespace {
 // Schema, one entry per version: migration k takes a database from
 // version k to k + 1. Version 1 is spec/interface.md's tables, plus the
 // run's message, the labels' classifier version, a table of time series
-// and indices.
+// and indices; version 2 adds the run's folder and its last frame.
 const char* const migrations[] = {
     R"sql(
 CREATE TABLE studies(id INTEGER PRIMARY KEY, name TEXT UNIQUE, spec TEXT, created TEXT);
@@ -35,6 +35,15 @@ CREATE INDEX series_by_run ON series(run_id, name, t);
 CREATE INDEX labels_by_run ON labels(run_id);
 CREATE INDEX metrics_by_run ON metrics(run_id, name);
 CREATE INDEX expected_by_case ON expected(study_id, case_key);
+)sql",
+    // Version 2: where a run's files are (its folder, relative to the
+    // database's), and its last recorded frame, so a report needs the
+    // database alone.
+    R"sql(
+ALTER TABLE runs ADD COLUMN output_dir TEXT;
+CREATE TABLE snapshots(run_id INTEGER REFERENCES runs(id) ON DELETE CASCADE, t REAL, particle INTEGER,
+       x REAL, y REAL, vx REAL, vy REAL);
+CREATE INDEX snapshots_by_run ON snapshots(run_id);
 )sql",
 };
 static_assert(sizeof(migrations) / sizeof(migrations[0]) == Database::schema_version_current);
@@ -251,6 +260,14 @@ void Database::finish(std::int64_t run_id, const RunResult& r) {
   Statement(db_, "DELETE FROM metrics WHERE run_id = ?1").bind(1, run_id).run();
   Statement(db_, "DELETE FROM labels WHERE run_id = ?1").bind(1, run_id).run();
   Statement(db_, "DELETE FROM series WHERE run_id = ?1").bind(1, run_id).run();
+  Statement(db_, "DELETE FROM snapshots WHERE run_id = ?1").bind(1, run_id).run();
+  Statement sn(db_, "INSERT INTO snapshots(run_id, t, particle, x, y, vx, vy) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+  for (const SnapshotParticle& p : r.snapshot.particles) {
+    sqlite3_reset(sn.raw());
+    sn.bind(1, run_id).bind(2, r.snapshot.t).bind(3, p.id).bind(4, p.x).bind(5, p.y).bind(6, p.vx).bind(7, p.vy).run();
+  }
+  if (!r.output_dir.empty())
+    Statement(db_, "UPDATE runs SET output_dir = ?2 WHERE id = ?1").bind(1, run_id).bind(2, r.output_dir).run();
   Statement ts(db_, "INSERT INTO series(run_id, name, t, value) VALUES(?1, ?2, ?3, ?4)");
   for (const SeriesPoint& point : r.series) {
     sqlite3_reset(ts.raw());
@@ -294,6 +311,65 @@ QueryResult Database::runs_overview() {
       "(SELECT e.regime FROM expected e WHERE e.study_id = r.study_id AND e.case_key = r.case_key LIMIT 1) "
       "AS expected, r.wall_seconds "
       "FROM runs r JOIN studies s ON s.id = r.study_id ORDER BY s.name, r.id");
+}
+
+std::vector<std::pair<std::int64_t, std::string>> Database::studies() {
+  Statement s(db_, "SELECT id, name FROM studies ORDER BY name");
+  std::vector<std::pair<std::int64_t, std::string>> out;
+  while (s.step()) out.emplace_back(sqlite3_column_int64(s.raw(), 0), s.text(1));
+  return out;
+}
+
+std::vector<StudyRun> Database::study_runs(std::int64_t study_id) {
+  Statement s(db_,
+              "SELECT r.id, r.case_key, r.orientation, r.gas_velocity, r.loading, r.particles, r.status, "
+              "r.wall_seconds, r.message, r.scene, r.output_dir, "
+              "(SELECT l.regime FROM labels l WHERE l.run_id = r.id ORDER BY l.rowid DESC LIMIT 1), "
+              "(SELECT l.confidence FROM labels l WHERE l.run_id = r.id ORDER BY l.rowid DESC LIMIT 1), "
+              "(SELECT e.regime FROM expected e WHERE e.study_id = r.study_id AND e.case_key = r.case_key LIMIT 1) "
+              "FROM runs r WHERE r.study_id = ?1 ORDER BY r.orientation, r.gas_velocity, r.loading, r.id");
+  s.bind(1, study_id);
+  std::vector<StudyRun> out;
+  while (s.step()) {
+    StudyRun r;
+    r.id = sqlite3_column_int64(s.raw(), 0);
+    r.case_key = s.text(1);
+    r.orientation = s.text(2);
+    r.gas_velocity = sqlite3_column_double(s.raw(), 3);
+    r.loading = sqlite3_column_double(s.raw(), 4);
+    r.particles = sqlite3_column_int(s.raw(), 5);
+    r.status = s.text(6);
+    r.wall_seconds = sqlite3_column_double(s.raw(), 7);
+    r.message = s.text(8);
+    r.scene = s.text(9);
+    r.output_dir = s.text(10);
+    r.regime = s.text(11);
+    r.confidence = sqlite3_column_double(s.raw(), 12);
+    r.expected = s.text(13);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::vector<SeriesPoint> Database::run_series(std::int64_t run_id) {
+  Statement s(db_, "SELECT name, t, value FROM series WHERE run_id = ?1 ORDER BY name, t");
+  s.bind(1, run_id);
+  std::vector<SeriesPoint> out;
+  while (s.step()) out.push_back({s.text(0), sqlite3_column_double(s.raw(), 1), sqlite3_column_double(s.raw(), 2)});
+  return out;
+}
+
+Snapshot Database::run_snapshot(std::int64_t run_id) {
+  Statement s(db_, "SELECT t, particle, x, y, vx, vy FROM snapshots WHERE run_id = ?1 ORDER BY particle");
+  s.bind(1, run_id);
+  Snapshot out;
+  while (s.step()) {
+    out.t = sqlite3_column_double(s.raw(), 0);
+    out.particles.push_back({sqlite3_column_int64(s.raw(), 1), sqlite3_column_double(s.raw(), 2),
+                             sqlite3_column_double(s.raw(), 3), sqlite3_column_double(s.raw(), 4),
+                             sqlite3_column_double(s.raw(), 5)});
+  }
+  return out;
 }
 
 QueryResult Database::query(const std::string& sql) {

@@ -55,6 +55,17 @@ struct SeriesPoint {
   double value = 0;
 };
 
+struct SnapshotParticle {
+  std::int64_t id = 0;
+  double x = 0, y = 0, vx = 0, vy = 0;
+};
+
+// A run's last recorded frame.
+struct Snapshot {
+  double t = 0;
+  std::vector<SnapshotParticle> particles;
+};
+
 struct RunResult {
   std::string status;  // done | failed | unstable
   double wall_seconds = 0;
@@ -63,6 +74,18 @@ struct RunResult {
   std::vector<std::pair<std::string, double>> metrics;
   std::vector<Label> labels;
   std::vector<SeriesPoint> series;
+  Snapshot snapshot;
+  std::string output_dir;  // the run's folder, relative to the database's folder
+};
+
+// A run as a report sees it: its row, its latest label and the expected one.
+struct StudyRun {
+  std::int64_t id = 0;
+  std::string case_key, orientation, status, message, scene, output_dir;
+  double gas_velocity = 0, loading = 0, wall_seconds = 0;
+  int particles = 0;
+  std::string regime, expected;  // "" when none
+  double confidence = 0;
 };
 
 struct QueryResult {
@@ -81,7 +104,7 @@ class Database {
   Database(const Database&) = delete;
   Database& operator=(const Database&) = delete;
 
-  static constexpr int schema_version_current = 1;
+  static constexpr int schema_version_current = 2;
   int schema_version();
 
   std::int64_t ensure_study(const std::string& name, const std::string& spec);
@@ -99,6 +122,13 @@ class Database {
   void finish(std::int64_t run_id, const RunResult& result);
   // Number of runs of a study in each status.
   std::vector<std::pair<std::string, int>> status_counts(std::int64_t study_id);
+
+  // The studies (id, name) by name; a study's runs by orientation, gas
+  // velocity and loading; a run's series (by name and time) and snapshot.
+  std::vector<std::pair<std::int64_t, std::string>> studies();
+  std::vector<StudyRun> study_runs(std::int64_t study_id);
+  std::vector<SeriesPoint> run_series(std::int64_t run_id);
+  Snapshot run_snapshot(std::int64_t run_id);
 
   // Any SQL; in read_only mode writes fail with DatabaseError.
   QueryResult query(const std::string& sql);

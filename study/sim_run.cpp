@@ -105,6 +105,18 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
   if (!f) throw std::runtime_error("cannot write " + path);
 }
 
+// Mean pressure of the first cell column less that of the last (Pa): the
+// drop along the pipe between those cell centres.
+double pressure_drop(const GasSolver& gas) {
+  const GasGrid& g = gas.grid();
+  double first = 0, last = 0;
+  for (int j = 0; j < g.ny; ++j) {
+    first += gas.p[g.cell(0, j)] / g.ny;
+    last += gas.p[g.cell(g.nx - 1, j)] / g.ny;
+  }
+  return first - last;
+}
+
 }  // namespace
 
 SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& particles, const SimOptions& opt) {
@@ -123,10 +135,20 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
   std::optional<RegimeClassifier> classifier;
   if (opt.classify_from) classifier.emplace(pipe_geometry(s));
   Frame seen;  // what the classifier sees of a recorded frame
+  std::vector<SimResult::Point> series;
+  double snapshot_time = 0;
+  std::vector<ParticleView> snapshot;
   auto record = [&] {
     const bool classify = classifier && sim.time() >= *opt.classify_from - 0.5 * sim.dt();
-    if (frames || vtk || classify) {
+    {
       const auto snap = sim.snapshot();
+      double vx = 0;
+      for (const ParticleView& p : snap) vx += p.vx;
+      series.push_back({"mean_solids_velocity", sim.time(), snap.empty() ? 0.0 : vx / snap.size()});
+      if (sim.gas() && sim.time() >= s.gas.start - 0.5 * sim.dt())
+        series.push_back({"pressure_drop", sim.time(), pressure_drop(*sim.gas())});
+      snapshot_time = sim.time();
+      snapshot = snap;
       if (frames) frames->write(sim.time(), snap);
       if (vtk) vtk->write(sim.time(), snap);
       if (classify) {
@@ -176,7 +198,9 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
 
   double drift = std::numeric_limits<double>::quiet_NaN();
   if (lossless && e0 != 0.0 && !sim.watch().unstable) drift = (sim.total_energy() - e0) / std::abs(e0);
-  SimResult r{sim.watch().unstable, cancelled, sim.watch().reason, wall, sim.steps(), {}, {}};
+  SimResult r{sim.watch().unstable, cancelled, sim.watch().reason, wall, sim.steps(), {}, {}, std::move(series),
+              snapshot_time, {}};
+  for (const ParticleView& p : snapshot) r.snapshot.push_back({p.id, p.x, p.y, p.vx, p.vy});
   // An unstable or cancelled run is no result: it gets no label.
   if (classifier && classifier->frames() > 0 && !r.unstable && !cancelled) r.classification = classifier->result();
   write_summary((out / "summary.json").string(), s, sim, fig, wall, drift, cancelled, r.classification);

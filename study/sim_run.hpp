@@ -36,6 +36,17 @@ struct SimResult {
   // With SimOptions::classify_from, for a run that finished (not unstable,
   // not cancelled) and recorded a frame in the window.
   std::optional<Classification> classification;
+  // Per recorded frame: the solids' mean axial velocity (m/s) and, while
+  // the gas flows, the pressure drop between the first and last cell
+  // columns (Pa): (name, t, value).
+  struct Point {
+    std::string name;
+    double t, value;
+  };
+  std::vector<Point> series;
+  // The last recorded frame (the report's snapshot).
+  double snapshot_time = 0;
+  std::vector<ParticleRecord> snapshot;
 };
 
 // Runs the scene; throws std::runtime_error when an output cannot be written.

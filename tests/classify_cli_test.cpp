@@ -166,6 +166,12 @@ TEST(ClassifyCli, StudyRunStoresLabelsMetricsAndSeries) {
                  .at(0),
             "1");
   EXPECT_EQ(*db.query("SELECT COUNT(*) FROM series WHERE name = 'suspended_share'").rows.at(0).at(0), "8");
+  // Every recorded frame's mean solids velocity (0 to 0.06 s: 7 frames per
+  // run), the last frame kept as the snapshot, the folder in the row.
+  EXPECT_EQ(*db.query("SELECT COUNT(*) FROM series WHERE name = 'mean_solids_velocity'").rows.at(0).at(0), "14");
+  EXPECT_EQ(*db.query("SELECT COUNT(*) || ',' || MIN(t) FROM snapshots").rows.at(0).at(0), "260,0.06");
+  for (const auto& row : db.query("SELECT output_dir FROM runs").rows)
+    EXPECT_TRUE(fs::exists(dir / "results" / *row[0] / "frames.csv")) << *row[0];
   // The overview shows the regime.
   const Result overview = dir.run("query --db results/labelled.sqlite");
   EXPECT_TRUE(contains(overview.out, "," + *labels.rows[0][3] + ",")) << overview.out;

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <sqlite3.h>
 
 #include "db/database.hpp"
 #include "temp_folder.hpp"
@@ -58,16 +60,62 @@ TEST_F(DatabaseTest, RunsAreClaimedOnceFinishedInOneGoAndResumed) {
   const auto a = db.claim_next(study), b = db.claim_next(study);
   ASSERT_TRUE(a && b);
   EXPECT_NE(a->id, b->id);
-  db.finish(a->id, {"done", 1.5, "0.1.0", "", {{"max_overlap_ratio", 0.01}}, {{"regimes", "1", "dunes", 0.8}},
-                    {{"pressure_drop", 0.1, 12.5}, {"pressure_drop", 0.2, 13.0}}});
+  RunResult result;
+  result.status = "done";
+  result.wall_seconds = 1.5;
+  result.engine_version = "0.1.0";
+  result.metrics = {{"max_overlap_ratio", 0.01}};
+  result.labels = {{"regimes", "1", "dunes", 0.8}};
+  result.series = {{"pressure_drop", 0.1, 12.5}, {"pressure_drop", 0.2, 13.0}};
+  result.snapshot.t = 0.2;
+  result.snapshot.particles = {{7, 0.5, 0.01, 3.0, 0.0}, {2, 0.25, 0.02, 4.0, 0.5}};
+  result.output_dir = "sweep/case-a";
+  db.finish(a->id, result);
   EXPECT_EQ(db.query("SELECT COUNT(*) FROM series WHERE name = 'pressure_drop'").rows[0][0], "2");
+  // What a report reads back: the run with its label, series and last frame.
+  const std::vector<StudyRun> runs = db.study_runs(study);
+  ASSERT_EQ(runs.size(), 3u);
+  const auto done = std::find_if(runs.begin(), runs.end(), [&](const StudyRun& r) { return r.id == a->id; });
+  ASSERT_NE(done, runs.end());
+  EXPECT_EQ(done->regime, "dunes");
+  EXPECT_DOUBLE_EQ(done->confidence, 0.8);
+  EXPECT_EQ(done->output_dir, "sweep/case-a");
+  EXPECT_EQ(db.run_series(a->id).size(), 2u);
+  const Snapshot snap = db.run_snapshot(a->id);
+  ASSERT_EQ(snap.particles.size(), 2u);
+  EXPECT_DOUBLE_EQ(snap.t, 0.2);
+  EXPECT_EQ(snap.particles[0].id, 2);  // by particle id
+  EXPECT_DOUBLE_EQ(snap.particles[0].vy, 0.5);
   // b was running when the sweep was killed: it goes back to pending.
   EXPECT_EQ(db.reset_running(study), 1);
   const auto counts = db.status_counts(study);
   EXPECT_EQ(counts, (std::vector<std::pair<std::string, int>>{{"done", 1}, {"pending", 2}}));
   EXPECT_EQ(db.query("SELECT regime FROM labels").rows[0][0], "dunes");
   EXPECT_EQ(db.query("SELECT value FROM metrics WHERE name = 'max_overlap_ratio'").rows[0][0], "0.01");
-  EXPECT_THROW(db.finish(b->id, {"maybe", 0, "", "", {}, {}, {}}), DatabaseError);
+  RunResult maybe;
+  maybe.status = "maybe";
+  EXPECT_THROW(db.finish(b->id, maybe), DatabaseError);
+}
+
+// A database of schema version 1 is migrated in place and keeps its rows.
+TEST_F(DatabaseTest, VersionOneDatabaseIsMigrated) {
+  {
+    sqlite3* raw = nullptr;
+    ASSERT_EQ(sqlite3_open(path_.c_str(), &raw), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(raw,
+                           "CREATE TABLE runs(id INTEGER PRIMARY KEY, case_key TEXT); "
+                           "INSERT INTO runs(case_key) VALUES('old'); PRAGMA user_version = 1;",
+                           nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(raw);
+  }
+  Database db(path_, Database::Mode::read_write);
+  EXPECT_EQ(db.schema_version(), 2);
+  const QueryResult r = db.query("SELECT case_key, output_dir FROM runs");
+  ASSERT_EQ(r.rows.size(), 1u);
+  EXPECT_EQ(*r.rows[0][0], "old");
+  EXPECT_FALSE(r.rows[0][1]);
+  EXPECT_EQ(db.query("SELECT COUNT(*) FROM snapshots").rows[0][0], "0");
 }
 
 TEST_F(DatabaseTest, ReadOnlyCannotChangeTheDatabase) {
