@@ -33,10 +33,11 @@ configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/pneumap/versi
 add_subdirectory(engine)
 add_subdirectory(db)
 add_subdirectory(classifiers)
+add_subdirectory(reports)
 add_subdirectory(study)
 
 add_executable(pneumap study/main.cpp)
-target_link_libraries(pneumap PRIVATE pneumap_study CLI11::CLI11)
+target_link_libraries(pneumap PRIVATE pneumap_study pneumap_reports CLI11::CLI11)
 set_target_properties(pneumap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 if(PNEUMAP_TESTS)

@@ -313,10 +313,10 @@ QueryResult Database::runs_overview() {
       "FROM runs r JOIN studies s ON s.id = r.study_id ORDER BY s.name, r.id");
 }
 
-std::vector<std::pair<std::int64_t, std::string>> Database::studies() {
-  Statement s(db_, "SELECT id, name FROM studies ORDER BY name");
-  std::vector<std::pair<std::int64_t, std::string>> out;
-  while (s.step()) out.emplace_back(sqlite3_column_int64(s.raw(), 0), s.text(1));
+std::vector<StudyRecord> Database::studies() {
+  Statement s(db_, "SELECT id, name, spec, created FROM studies ORDER BY name");
+  std::vector<StudyRecord> out;
+  while (s.step()) out.push_back({sqlite3_column_int64(s.raw(), 0), s.text(1), s.text(2), s.text(3)});
   return out;
 }
 

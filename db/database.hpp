@@ -78,6 +78,11 @@ struct RunResult {
   std::string output_dir;  // the run's folder, relative to the database's folder
 };
 
+struct StudyRecord {
+  std::int64_t id = 0;
+  std::string name, spec, created;
+};
+
 // A run as a report sees it: its row, its latest label and the expected one.
 struct StudyRun {
   std::int64_t id = 0;
@@ -125,7 +130,7 @@ class Database {
 
   // The studies (id, name) by name; a study's runs by orientation, gas
   // velocity and loading; a run's series (by name and time) and snapshot.
-  std::vector<std::pair<std::int64_t, std::string>> studies();
+  std::vector<StudyRecord> studies();
   std::vector<StudyRun> study_runs(std::int64_t study_id);
   std::vector<SeriesPoint> run_series(std::int64_t run_id);
   Snapshot run_snapshot(std::int64_t run_id);

@@ -20,6 +20,8 @@
 #include "engine/initial.hpp"
 #include "pneumap/version.hpp"
 #include "db/database.hpp"
+#include "reports/gnuplot.hpp"
+#include "reports/report.hpp"
 #include "study/classify_frames.hpp"
 #include "study/query_output.hpp"
 #include "study/runner.hpp"
@@ -72,6 +74,12 @@ int cmd_classify(const std::string& frames_path, const std::string& scene_path, 
   const pneumap::Classification c = pneumap::classify_frames_file(
       frames_path, pneumap::pipe_geometry(s), from ? *from : pneumap::default_classify_from(s));
   std::fputs((json ? pneumap::classification_json(c) : pneumap::classification_text(c)).c_str(), stdout);
+  return exit_done;
+}
+
+int cmd_report(const pneumap::ReportOptions& opt) {
+  const pneumap::ReportSummary r = pneumap::write_report(opt);
+  std::fprintf(stderr, "report: %d studies, %d runs, %d figures; %s\n", r.studies, r.runs, r.figures, r.index.c_str());
   return exit_done;
 }
 
@@ -143,6 +151,11 @@ int main(int argc, char** argv) {
   classify->add_option("--from", classify_from, "classify frames at t >= T0 s (default: the scene's gas.start)")
       ->check(CLI::NonNegativeNumber);
   classify->add_flag("--json", json, "print the label, confidence and every statistic as JSON");
+  pneumap::ReportOptions report_opt;
+  CLI::App* report = app.add_subcommand("report", "phase diagrams, snapshots, time series and index.html from a database");
+  report->add_option("--db", report_opt.db_path, "the result database")->required();
+  report->add_option("--out", report_opt.out_dir, "output folder (index.html and a folder per study)")->required();
+  report->add_option("--study", report_opt.study, "only this study (default: every study in the database)");
   CLI::App* query = app.add_subcommand("query", "read-only SQL against a result database; CSV on stdout");
   query->add_option("--db", db_path, "the database")->required();
   query->add_option("sql", sql, "SQL (default: a table of runs and labels)");
@@ -162,10 +175,17 @@ int main(int argc, char** argv) {
     if (*sim) return cmd_sim(scene_path, out_dir, quiet, sim_classify_from);
     if (*check) return cmd_check(scene_path);
     if (*classify) return cmd_classify(frames_path, scene_path, classify_from, json);
+    if (*report) return cmd_report(report_opt);
     if (*query) return cmd_query(db_path, sql, format);
     if (*run) return cmd_run(study_path, db_path, jobs, quiet);
   } catch (const pneumap::SceneInputError& e) {
     return report_input_errors(e);
+  } catch (const pneumap::GnuplotMissing& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return exit_bad_input;
+  } catch (const pneumap::ReportInputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return exit_bad_input;
   } catch (const pneumap::DatabaseError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return exit_bad_input;

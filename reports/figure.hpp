@@ -1,0 +1,25 @@
+#pragma once
+// A figure of a report: STEM.png and STEM.svg drawn by STEM.gp from its
+// data (STEM.dat), all in one folder, so a user can restyle and redraw it
+// with `gnuplot STEM.gp` there.
+
+#include <string>
+
+namespace pneumap {
+
+struct Figure {
+  std::string folder;   // relative to the report's folder
+  std::string stem;
+  std::string title;
+  std::string caption;  // a sentence for index.html
+  std::string data;     // its data, relative to `folder` (a file or a folder)
+};
+
+// Writes `text` to DIR/NAME; throws std::runtime_error when it cannot.
+void write_file(const std::string& dir, const std::string& name, const std::string& text);
+
+// The two terminals every figure is drawn with: the script's `plot` lines
+// (PLOT) are run once for the PNG and once for the SVG, at this size.
+std::string both_terminals(const std::string& stem, int width, int height, const std::string& plot);
+
+}  // namespace pneumap

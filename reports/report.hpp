@@ -1,0 +1,37 @@
+#pragma once
+// `pneumap report`: from the result database alone, for each study (or
+// the one named), the phase diagrams, the snapshot panels, each run's time
+// series and an index.html that shows them all and works offline.
+//
+// OUT/index.html
+// OUT/STUDY/phase-ORIENTATION.{png,svg,gp,dat}
+// OUT/STUDY/snapshots-ORIENTATION.{png,svg,gp} and snapshots/CASE.dat
+// OUT/STUDY/series/CASE.{png,svg,gp,dat}
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace pneumap {
+
+// Bad input for a report (exit 2): an empty database, an unknown study.
+struct ReportInputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct ReportOptions {
+  std::string db_path, out_dir;
+  std::string study;  // "" = every study
+};
+
+struct ReportSummary {
+  int studies = 0, runs = 0, figures = 0;
+  std::string index;  // path of index.html
+};
+
+// Throws GnuplotMissing (no gnuplot on PATH), ReportInputError,
+// DatabaseError, or std::runtime_error when a file cannot be written or
+// gnuplot fails.
+ReportSummary write_report(const ReportOptions& opt);
+
+}  // namespace pneumap

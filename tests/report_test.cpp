@@ -1,0 +1,207 @@
+// `pneumap report` on a small fixture database: the figures it draws
+// (PNG and SVG of sensible size), the data beside them, index.html, and
+// its errors (no gnuplot, no study, an unknown study).
+
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+#include <string>
+#include <vector>
+
+#include "cli_support.hpp"
+#include "db/database.hpp"
+#include "regime_frames.hpp"
+
+namespace {
+
+using namespace pneumap::test;
+using pneumap::Database;
+
+std::string scene_text(bool horizontal) {
+  return fmt::format("pipe: {{orientation: {}, length: 1.0, diameter: 0.04}}\nparticles: {{diameter: 2.8e-3}}\n",
+                     horizontal ? "horizontal" : "vertical");
+}
+
+struct FixtureRun {
+  bool horizontal;
+  double u, loading;
+  std::string status, regime, expected;
+};
+
+// A study of 3 x 3 horizontal runs (one unstable) and two vertical ones,
+// with labels, expected labels, series and last frames.
+std::vector<FixtureRun> fixture_runs() {
+  std::vector<FixtureRun> runs;
+  const char* h[3][3] = {{"stratified", "dunes", "slug"}, {"homogeneous", "dunes", "slug"}, {"homogeneous", "", "slug"}};
+  const char* expected[3][3] = {{"stratified", "dunes", "slug"}, {"homogeneous", "stratified", ""}, {"", "", ""}};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      runs.push_back({true, 10.0 + 10 * i, 0.08 * (j + 1), h[i][j][0] ? "done" : "unstable", h[i][j], expected[i][j]});
+  runs.push_back({false, 14, 0.08, "done", "dispersed", "dispersed"});
+  runs.push_back({false, 14, 0.24, "done", "plug", "plug"});
+  return runs;
+}
+
+std::string key_of(const FixtureRun& r) {
+  return fmt::format("pipe.orientation={};gas.velocity={};particles.loading={}", r.horizontal ? "horizontal" : "vertical",
+                     r.u, r.loading);
+}
+
+void make_fixture(const std::string& path) {
+  Database db(path, Database::Mode::read_write);
+  const auto study = db.ensure_study("fixture", "study: fixture\n");
+  const std::vector<FixtureRun> runs = fixture_runs();
+  std::vector<pneumap::RunRow> rows;
+  std::vector<std::pair<std::string, std::string>> expected;
+  for (const FixtureRun& r : runs) {
+    rows.push_back({key_of(r), r.horizontal ? "horizontal" : "vertical", r.u, r.loading, 500, 2e-6, 1,
+                    scene_text(r.horizontal)});
+    if (!r.expected.empty()) expected.emplace_back(key_of(r), r.expected);
+  }
+  db.add_pending_runs(study, rows);
+  db.set_expected(study, expected, "fixture");
+  unsigned seed = 1;
+  while (const auto claimed = db.claim_next(study)) {
+    const FixtureRun& r = *std::find_if(runs.begin(), runs.end(), [&](auto& f) { return key_of(f) == claimed->case_key; });
+    pneumap::RunResult result;
+    result.status = r.status;
+    result.wall_seconds = 12.5;
+    result.output_dir = "fixture/" + claimed->case_key;
+    if (r.status == "done") {
+      result.labels.push_back({"concentration", "1", r.regime, 0.9});
+      for (int k = 0; k <= 20; ++k) {
+        const double t = 0.1 * k;
+        result.series.push_back({"mean_solids_velocity", t, 5 * (1 - std::exp(-t))});
+        result.series.push_back({"pressure_drop", t, 300 + 10 * std::sin(t)});
+        if (t >= 1) result.series.push_back({"suspended_share", t, 0.5 + 0.1 * std::cos(t)});
+      }
+      const pneumap::PipeGeometry pipe = paper_pipe(r.horizontal);
+      const pneumap::Frame frame = r.regime == "slug" || r.regime == "plug" ? plug(pipe, seed++, false, 1)[0]
+                                   : r.regime == "dunes"                    ? dunes(pipe, seed++, 1)[0]
+                                                                            : uniform_suspension(pipe, seed++, 1)[0];
+      result.snapshot.t = 2.0;
+      for (const auto& p : frame.particles) result.snapshot.particles.push_back({p.id, p.x, p.y, p.vx, p.vy});
+    } else {
+      result.message = "fluid CFL 2.01 exceeds 2";
+    }
+    db.finish(claimed->id, result);
+  }
+}
+
+// A PNG file: its signature and a size a drawn figure has.
+void expect_png(const fs::path& p) {
+  ASSERT_TRUE(fs::exists(p)) << p;
+  const std::string bytes = read_text(p);
+  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << p;
+  EXPECT_GT(bytes.size(), 10000u) << p;  // an empty 960 x 620 canvas is about 3 KB
+  EXPECT_LT(bytes.size(), 5000000u) << p;
+}
+
+void expect_svg(const fs::path& p) {
+  ASSERT_TRUE(fs::exists(p)) << p;
+  const std::string text = read_text(p);
+  EXPECT_TRUE(contains(text, "<svg")) << p;
+  EXPECT_TRUE(contains(text, "</svg>")) << p;
+  EXPECT_GT(text.size(), 5000u) << p;
+}
+
+// The number of rows in the data block whose comment names `what`.
+int block_rows(const std::string& data, const std::string& what) {
+  const std::vector<std::string> lines = lines_of(data);
+  for (std::size_t k = 0; k < lines.size(); ++k)
+    if (lines[k].starts_with("# block") && contains(lines[k], what)) {
+      int n = 0;
+      while (k + 1 + n < lines.size() && !lines[k + 1 + n].empty()) ++n;
+      return n;
+    }
+  return 0;
+}
+
+TEST(Report, DrawsEveryFigureWithItsDataAndAnIndex) {
+  TempDir dir;
+  const std::string db = (dir / "fixture.sqlite").string();
+  make_fixture(db);
+  const Result r = dir.run("report --db " + shell_quote(db) + " --out rep");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const fs::path study = dir / "rep/fixture";
+  for (const char* stem : {"phase-horizontal", "phase-vertical", "snapshots-horizontal", "snapshots-vertical"}) {
+    expect_png(study / (std::string(stem) + ".png"));
+    expect_svg(study / (std::string(stem) + ".svg"));
+    EXPECT_TRUE(fs::exists(study / (std::string(stem) + ".gp"))) << stem;
+  }
+  // The phase diagram's data holds every run with its label (or status) and expected label.
+  const std::string phase = read_text(study / "phase-horizontal.dat");
+  for (const FixtureRun& f : fixture_runs()) {
+    if (!f.horizontal) continue;
+    const std::string line = fmt::format("\"{}\" {} {}", key_of(f), f.regime.empty() ? f.status : f.regime,
+                                         f.expected.empty() ? "-" : f.expected);
+    EXPECT_TRUE(contains(phase, line)) << line;
+  }
+  // Agreement: 4 of the 5 horizontal runs with an expected label agree.
+  EXPECT_EQ(block_rows(phase, "agrees with the expected label"), 4) << phase;
+  EXPECT_EQ(block_rows(phase, "differs from the expected label"), 1) << phase;
+  // A 3 x 3 grid is dense enough to shade the regimes' regions.
+  EXPECT_TRUE(contains(phase, "region")) << phase.substr(0, 500);
+  EXPECT_FALSE(contains(read_text(study / "phase-vertical.dat"), "region"));
+  // Snapshots: one data file per run that kept a frame, every particle in it.
+  int snapshot_files = 0;
+  for (const auto& e : fs::directory_iterator(study / "snapshots")) {
+    ++snapshot_files;
+    EXPECT_GT(lines_of(read_text(e.path())).size(), 100u) << e.path();
+  }
+  EXPECT_EQ(snapshot_files, 10);  // 11 runs, one unstable without a frame
+  // Time series for the 10 runs that have them.
+  int series = 0;
+  for (const auto& e : fs::directory_iterator(study / "series"))
+    if (e.path().extension() == ".png") {
+      ++series;
+      expect_png(e.path());
+    }
+  EXPECT_EQ(series, 10);
+
+  const std::string index = read_text(dir / "rep/index.html");
+  for (const FixtureRun& f : fixture_runs()) EXPECT_TRUE(contains(index, key_of(f))) << key_of(f);
+  EXPECT_TRUE(contains(index, "Agreement with the expected labels: 6 of 7 runs")) << index.substr(0, 3000);
+  EXPECT_TRUE(contains(index, "fixture/phase-horizontal.svg"));
+  EXPECT_TRUE(contains(index, "fluid CFL 2.01 exceeds 2"));
+  EXPECT_FALSE(contains(index, "http://")) << "index.html must work offline";
+  EXPECT_FALSE(contains(index, "https://")) << "index.html must work offline";
+}
+
+TEST(Report, OneStudyOnlyAndUnknownStudies) {
+  TempDir dir;
+  const std::string db = (dir / "fixture.sqlite").string();
+  make_fixture(db);
+  const Result unknown = dir.run("report --db " + shell_quote(db) + " --out rep --study nothing");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_TRUE(contains(unknown.err, "--study nothing: no such study (the database holds: fixture)")) << unknown.err;
+  EXPECT_FALSE(fs::exists(dir / "rep/index.html"));
+  const Result one = dir.run("report --db " + shell_quote(db) + " --out rep --study fixture");
+  EXPECT_EQ(one.code, 0) << one.err;
+
+  const std::string empty = (dir / "empty.sqlite").string();
+  { Database e(empty, Database::Mode::read_write); }
+  const Result none = dir.run("report --db " + shell_quote(empty) + " --out rep2");
+  EXPECT_EQ(none.code, 2);
+  EXPECT_TRUE(contains(none.err, "holds no study")) << none.err;
+  const Result missing = dir.run("report --db nowhere.sqlite --out rep3");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_TRUE(contains(missing.err, "nowhere.sqlite")) << missing.err;
+}
+
+TEST(Report, WithoutGnuplotNamesThePackage) {
+  TempDir dir;
+  const std::string db = (dir / "fixture.sqlite").string();
+  make_fixture(db);
+  const std::string cmd = fmt::format("cd {} && PATH={} {} report --db {} --out rep >/dev/null 2>err.txt",
+                                      shell_quote(dir.path().string()), shell_quote((dir / "no-tools").string()),
+                                      shell_quote(PNEUMAP_BINARY), shell_quote(db));
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const std::string err = read_text(dir / "err.txt");
+  EXPECT_TRUE(contains(err, "gnuplot-nox")) << err;
+  EXPECT_FALSE(fs::exists(dir / "rep/index.html"));
+}
+
+}  // namespace
