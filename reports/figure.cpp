@@ -16,15 +16,20 @@ void write_file(const std::string& dir, const std::string& name, const std::stri
 }
 
 std::string both_terminals(const std::string& stem, int width, int height, const std::string& plot) {
+  return both_terminals(stem, width, height, plot, plot);
+}
+
+std::string both_terminals(const std::string& stem, int width, int height, const std::string& png_plot,
+                           const std::string& svg_plot) {
   return fmt::format(
       "set terminal pngcairo size {0},{1} noenhanced font 'sans,10'\n"
       "set output '{2}.png'\n"
       "{3}\n"
       "set terminal svg size {0},{1} dynamic noenhanced font 'sans,10' background rgb 'white'\n"
       "set output '{2}.svg'\n"
-      "{3}\n"
+      "{4}\n"
       "unset output\n",
-      width, height, stem, plot);
+      width, height, stem, png_plot, svg_plot);
 }
 
 }  // namespace pneumap

@@ -21,5 +21,13 @@ void write_file(const std::string& dir, const std::string& name, const std::stri
 // The two terminals every figure is drawn with: the script's `plot` lines
 // (PLOT) are run once for the PNG and once for the SVG, at this size.
 std::string both_terminals(const std::string& stem, int width, int height, const std::string& plot);
+// The same with a different body for the SVG (where gnuplot's circles are
+// many-sided polygons, and a figure of thousands of particles wants points).
+std::string both_terminals(const std::string& stem, int width, int height, const std::string& png_plot,
+                           const std::string& svg_plot);
+
+// In gnuplot's svg terminal at font size 10, a point of size 1 is a circle
+// of this radius in pixels (0.375 x the font size).
+inline constexpr double svg_point_radius_px = 3.75;
 
 }  // namespace pneumap

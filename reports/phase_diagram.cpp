@@ -72,6 +72,7 @@ std::optional<Figure> phase_diagram(const ReportStudy& study, bool horizontal, c
     }
 
   const bool any_expected = std::any_of(runs.begin(), runs.end(), [](auto* r) { return !r->expected.empty(); });
+  const std::string shift_left = any_expected ? fmt::format("-{}", number(dx)) : std::string();
   for (const RegimeStyle& st : regime_styles()) {
     std::string rows;
     for (const StudyRun* r : runs)
@@ -79,7 +80,7 @@ std::optional<Figure> phase_diagram(const ReportStudy& study, bool horizontal, c
         rows += fmt::format("{} {} \"{}\" {} {}\n", number(r->loading), number(r->gas_velocity), r->case_key,
                             r->regime.empty() ? r->status : r->regime, r->expected.empty() ? "-" : r->expected);
     add_block(fmt::format("this project: {} (loading U case regime-or-status expected)", st.name), rows,
-              fmt::format("using ($1{}):2 with points pt {} ps 2.2 lc rgb '{}' title {}", any_expected ? "-" + number(dx) : "",
+              fmt::format("using ($1{}):2 with points pt {} ps 2.2 lc rgb '{}' title {}", shift_left,
                           st.filled, st.colour, gnuplot_quote(st.name)));
   }
   for (const RegimeStyle& st : regime_styles()) {
@@ -99,7 +100,7 @@ std::optional<Figure> phase_diagram(const ReportStudy& study, bool horizontal, c
                             r->regime.empty() ? r->status : r->regime, r->expected);
     add_block(fmt::format("{} the expected label (loading U case regime expected)", agree ? "agrees with" : "differs from"),
               rows,
-              fmt::format("using 1:2:({}) with ellipses lw 2 lc rgb '{}' title '{}'", number(4.2 * dx),
+              fmt::format("using 1:2:({}) with ellipses lw 2 lc rgb '{}' title '{}'", number(3.4 * dx),
                           agree ? "#2ca02c" : "#d62728", agree ? "agrees with expected" : "differs from expected"));
   }
   write_file(dir, stem + ".dat", data);

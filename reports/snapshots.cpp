@@ -1,6 +1,7 @@
 #include "reports/snapshots.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 
@@ -35,38 +36,53 @@ std::optional<Figure> snapshot_panels(Database& db, const ReportStudy& study, bo
   if (panels.empty()) return std::nullopt;
 
   const int n = static_cast<int>(panels.size());
-  // Panel sizes in pixels: the pipe to scale, at most 1500 px long.
+  // The pipe to scale: `along` pixels for its length, placed by explicit
+  // screen margins, so that a particle's radius in pixels is known.
   const PipeView& first = panels.front().pipe;
-  const double aspect = first.length / first.diameter;
-  const int along = 1500, across = std::max(24, static_cast<int>(along / aspect));
-  const int title_px = 34;
-  std::string body = horizontal ? fmt::format("set multiplot layout {},1\n", n) : fmt::format("set multiplot layout 1,{}\n", n);
-  body += "unset key\nunset xtics\nunset ytics\nset size ratio -1\nset style fill solid 1.0 noborder\n";
-  for (const Panel& p : panels) {
-    const StudyRun& r = *p.run;
-    const std::string label = r.regime.empty() ? r.status : r.regime;
-    const std::string title =
-        horizontal ? fmt::format("U = {} m/s, loading {}: {}  (t = {} s, {} particles)", number(r.gas_velocity),
-                                 number(r.loading), label, number(p.t), p.particles)
-                   : fmt::format("{} m/s\\n{}\\n{}", number(r.gas_velocity), number(r.loading), label);
-    const double w = horizontal ? p.pipe.length : p.pipe.diameter, h = horizontal ? p.pipe.diameter : p.pipe.length;
-    body += fmt::format(
-        "set title \"{}\" font ',{}'\n"
-        "set xrange [0:{}]\nset yrange [0:{}]\n"
-        "set object 1 rectangle from 0,0 to {},{} fillstyle empty border lc rgb '#444444' lw 1 behind\n"
-        "plot '{}' using 1:2:({}) with circles lc rgb '{}'\n",
-        title, horizontal ? 10 : 9, number(w), number(h), number(w), number(h), p.data,
-        number(0.5 * p.pipe.particle_diameter), style_of(r).colour);
-  }
-  body += "unset multiplot";
-  const int width = horizontal ? along + 60 : n * (across + 90);
-  const int height = horizontal ? n * (across + title_px + 14) : along + 110;
+  const int along = 1500;
+  const double px_per_m = along / first.length;
+  const int across = std::max(8, static_cast<int>(std::lround(first.diameter * px_per_m)));
+  const int title_px = horizontal ? 22 : 48, gap = horizontal ? 10 : 40, edge = 20;
+  const int width = horizontal ? along + 2 * edge : n * (across + gap) + gap;
+  const int height = horizontal ? n * (across + title_px + gap) + gap : along + title_px + 2 * edge;
+  auto body = [&](bool svg) {
+    std::string b = "set multiplot\nunset key\nunset xtics\nunset ytics\nset style fill solid 1.0 noborder\n";
+    for (int k = 0; k < n; ++k) {
+      const Panel& p = panels[k];
+      const StudyRun& r = *p.run;
+      const std::string label = r.regime.empty() ? r.status : r.regime;
+      const std::string title =
+          horizontal ? fmt::format("U = {} m/s, loading {}: {}  (t = {} s, {} particles)", number(r.gas_velocity),
+                                   number(r.loading), label, number(p.t), p.particles)
+                     : fmt::format("{} m/s\\n{}\\n{}", number(r.gas_velocity), number(r.loading), label);
+      const double w = horizontal ? p.pipe.length : p.pipe.diameter, h = horizontal ? p.pipe.diameter : p.pipe.length;
+      // The plot box in pixels from the bottom left.
+      const double x0 = horizontal ? edge : gap + k * (across + gap);
+      const double x1 = horizontal ? edge + along : x0 + across;
+      const double y1 = horizontal ? height - gap - k * (across + title_px + gap) - title_px : height - title_px - edge;
+      const double y0 = horizontal ? y1 - across : edge;
+      const double radius = 0.5 * p.pipe.particle_diameter;
+      b += fmt::format(
+          "set lmargin at screen {:.5f}\nset rmargin at screen {:.5f}\nset bmargin at screen {:.5f}\n"
+          "set tmargin at screen {:.5f}\n"
+          "set title \"{}\" font ',{}'\n"
+          "set xrange [0:{}]\nset yrange [0:{}]\n"
+          "set object 1 rectangle from 0,0 to {},{} fillstyle empty border lc rgb '#444444' lw 1 behind\n",
+          x0 / width, x1 / width, y0 / height, y1 / height, title, horizontal ? 10 : 9, number(w), number(h),
+          number(w), number(h));
+      b += svg ? fmt::format("plot '{}' using 1:2 with points pt 7 ps {:.4f} lc rgb '{}'\n", p.data,
+                             radius * px_per_m / svg_point_radius_px, style_of(r).colour)
+               : fmt::format("plot '{}' using 1:2:({}) with circles lc rgb '{}'\n", p.data, number(radius),
+                             style_of(r).colour);
+    }
+    return b + "unset multiplot";
+  };
   write_file(dir, stem + ".gp",
              fmt::format("# Snapshots of the {} runs of study {} at their last recorded frame, drawn by\n"
                          "# `gnuplot {}.gp` in this folder. Written by pneumap report; restyle freely.\n"
                          "# Data: snapshots/CASE.dat (x y of each particle centre, metres).\n",
                          orientation, study.name, stem) +
-                 both_terminals(stem, width, height, body));
+                 both_terminals(stem, width, height, body(false), body(true)));
   Figure f;
   f.stem = stem;
   f.data = "snapshots/";

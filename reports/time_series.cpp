@@ -53,7 +53,7 @@ std::optional<Figure> time_series(Database& db, const StudyRun& run, const std::
                                                            run.regime.empty() ? run.status : run.regime,
                                                            number(run.gas_velocity), number(run.loading))),
                                  number(t0), number(t1 > t0 ? t1 : t0 + 1));
-  body += "set key outside right top\n";
+  body += "set key outside right top\nset lmargin 10\nset rmargin 30\n";
   for (std::size_t k = 0; k < panels().size(); ++k) {
     const Panel& panel = panels()[k];
     std::string plot;
