@@ -313,6 +313,14 @@ QueryResult Database::runs_overview() {
       "FROM runs r JOIN studies s ON s.id = r.study_id ORDER BY s.name, r.id");
 }
 
+std::vector<std::pair<std::string, std::string>> Database::finished_scenes(std::int64_t study_id) {
+  Statement s(db_, "SELECT case_key, scene FROM runs WHERE study_id = ?1 AND status IN ('done', 'failed', 'unstable')");
+  s.bind(1, study_id);
+  std::vector<std::pair<std::string, std::string>> out;
+  while (s.step()) out.emplace_back(s.text(0), s.text(1));
+  return out;
+}
+
 std::vector<StudyRecord> Database::studies() {
   Statement s(db_, "SELECT id, name, spec, created FROM studies ORDER BY name");
   std::vector<StudyRecord> out;

@@ -125,6 +125,8 @@ class Database {
   void release(std::int64_t run_id);
   // Records a case's results in one transaction.
   void finish(std::int64_t run_id, const RunResult& result);
+  // (case key, stored scene) of the study's runs that have finished.
+  std::vector<std::pair<std::string, std::string>> finished_scenes(std::int64_t study_id);
   // Number of runs of a study in each status.
   std::vector<std::pair<std::string, int>> status_counts(std::int64_t study_id);
 

@@ -10,7 +10,11 @@ scene:
   particles: {loading: 0.08, diameter: 2.8e-3, density: 1123, init: block, spacing: 1.2}
   contact: {stiffness: 5.0e3, damping: 0.35, friction: 0.3}
   gas: {density: 1.205, viscosity: 1.8e-5, velocity: 10.0, start: 0.5, cell: 4.0e-3}
-  time: {duration: 2.0, dt: auto, fluid_dt: 5.0e-5}  # gas squeezed past beds and plugs: CFL <= 2
+  # fluid_dt: at 30 m/s the gas that starts over the settled heap jets
+  # through it at up to ~200 m/s in the first 10 ms: at 5e-5 s that is a
+  # CFL of 2 and the run stops as unstable; at 2.5e-5 s the worst CFL of the
+  # start-up is 1.2 (measured on the 0.32 case).
+  time: {duration: 2.0, dt: auto, fluid_dt: 2.5e-5}
   output: {every: 0.01}
 sweep:
   gas.velocity: [10, 30]

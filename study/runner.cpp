@@ -107,6 +107,15 @@ RunSummary run_study(const Study& study, const RunOptions& opt) {
     db.add_pending_runs(study_id, rows);
     db.set_expected(study_id, expected_of(study), "study file");
     db.reset_running(study_id);
+    std::map<std::string, std::string> now;
+    for (const RunRow& r : rows) now[r.case_key] = r.scene;
+    for (const auto& [key, scene] : db.finished_scenes(study_id))
+      if (const auto it = now.find(key); it != now.end() && it->second != scene) summary.changed.push_back(key);
+    if (!summary.changed.empty())  // said at the start, quiet or not: results may not be what the file says
+      std::fprintf(stderr,
+                   "warning: %zu cases recorded in %s (first: %s) were run with another scene than %s gives now; "
+                   "they are kept as recorded: use another --db to run them again\n",
+                   summary.changed.size(), summary.db_path.c_str(), summary.changed.front().c_str(), study.file.c_str());
     for (const auto& [status, n] : db.status_counts(study_id))
       if (status == "done" || status == "failed" || status == "unstable") summary.skipped += n;
   }

@@ -13,6 +13,7 @@
 
 #include <atomic>
 #include <string>
+#include <vector>
 
 #include "study/study_file.hpp"
 
@@ -27,6 +28,9 @@ struct RunOptions {
 
 struct RunSummary {
   int done = 0, failed = 0, unstable = 0, skipped = 0, released = 0;
+  // Recorded cases whose stored scene differs from the one the study file
+  // gives now (it was edited): kept as they are, and said so.
+  std::vector<std::string> changed;
   std::string db_path;
 };
 

@@ -543,6 +543,13 @@ TEST(Cli, RunRecordsEveryCaseAndResumes) {
   EXPECT_TRUE(contains(again.err, "0 done, 0 unstable, 0 failed this time, 4 already recorded")) << again.err;
   EXPECT_EQ(*db.query("SELECT group_concat(finished) FROM runs").rows.at(0).at(0), finished);
   EXPECT_TRUE(fs::exists(dir / "results/tiny/contact.friction=0.3;particles.count=40/summary.json"));
+  EXPECT_FALSE(contains(again.err, "warning")) << again.err;
+  // The base scene edited: the recorded cases are kept, and the run says so.
+  dir.write("base.yaml", small_scene("contact:\n  friction: 0.3\n  damping: 0.2\n"));
+  const Result edited = dir.run("run " + shell_quote(study));
+  EXPECT_EQ(edited.code, 0) << edited.err;
+  EXPECT_TRUE(contains(edited.err, "warning: 4 cases recorded in results/tiny.sqlite")) << edited.err;
+  EXPECT_TRUE(contains(edited.err, "4 already recorded")) << edited.err;
   // A bad study file: exit 2, naming the key.
   const Result bad = dir.run("run " + shell_quote(dir.write("bad.yaml", "study: bad\nscene: base.yaml\nsweep: {pipe.colour: [red]}\n")));
   EXPECT_EQ(bad.code, 2);
