@@ -93,8 +93,13 @@ ReportSummary write_report(const ReportOptions& opt) {
     study.id = rec.id;
     study.name = rec.name;
     study.runs = db.study_runs(rec.id);
-    if (study.runs.empty())
-      throw ReportInputError(fmt::format("{}: study {} has no runs", opt.db_path, rec.name));
+    if (study.runs.empty()) {
+      // A study recorded with no cases: named alone it is an error, among others it is said and skipped.
+      if (studies.size() == 1) throw ReportInputError(fmt::format("{}: study {} has no runs", opt.db_path, rec.name));
+      body += fmt::format("<h2 id=\"{0}\">Study {0}</h2>\n<p>No runs recorded.</p>\n", html(rec.name));
+      contents += fmt::format("<li><a href=\"#{0}\">{0}</a> (no runs)</li>\n", html(rec.name));
+      continue;
+    }
     for (const StudyRun& r : study.runs) study.pipes.push_back(pipe_of_scene(r.scene));
     const std::string study_dir = file_stem(rec.name);
     const std::string dir = (fs::path(opt.out_dir) / study_dir).string();

@@ -179,6 +179,15 @@ TEST(Report, OneStudyOnlyAndUnknownStudies) {
   const Result one = dir.run("report --db " + shell_quote(db) + " --out rep --study fixture");
   EXPECT_EQ(one.code, 0) << one.err;
 
+  // A study with no runs: alone, an error; beside another, skipped and said.
+  { Database d(db, Database::Mode::read_write); d.ensure_study("hollow", "study: hollow\n"); }
+  const Result hollow = dir.run("report --db " + shell_quote(db) + " --out rep4 --study hollow");
+  EXPECT_EQ(hollow.code, 2);
+  EXPECT_TRUE(contains(hollow.err, "study hollow has no runs")) << hollow.err;
+  const Result both = dir.run("report --db " + shell_quote(db) + " --out rep5");
+  EXPECT_EQ(both.code, 0) << both.err;
+  EXPECT_TRUE(contains(read_text(dir / "rep5/index.html"), "No runs recorded")) << both.err;
+
   const std::string empty = (dir / "empty.sqlite").string();
   { Database e(empty, Database::Mode::read_write); }
   const Result none = dir.run("report --db " + shell_quote(empty) + " --out rep2");
