@@ -191,3 +191,34 @@ TEST(ClassifyCli, StudyWindowAfterTheEndIsBadInput) {
 }
 
 }  // namespace
+
+namespace {
+
+// `pneumap sim --classify-from`: the label on stdout and in summary.json;
+// a window after the end is bad input before anything runs.
+TEST(ClassifyCli, SimClassifiesItsOwnFrames) {
+  TempDir dir;
+  const std::string scene = dir.write("s.yaml", "pipe: {orientation: vertical, length: 0.2, diameter: 0.04, ends: periodic}\n"
+                                                "particles: {count: 40, init: random, seed: 4}\n"
+                                                "time: {duration: 0.03}\noutput: {every: 0.01}\n");
+  const Result r = dir.run("sim " + shell_quote(scene) + " --out out --quiet --classify-from 0.01");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Json summary = read_json(dir / "out/summary.json");
+  ASSERT_TRUE(summary.get("regime"));
+  EXPECT_EQ(lines_of(r.out).back(), summary.get("regime")->string);
+  const Json* c = summary.get("classification");
+  ASSERT_TRUE(c);
+  EXPECT_DOUBLE_EQ(number_of(*c, "frames"), 3);  // 0.01, 0.02, 0.03
+  EXPECT_EQ(c->get("classifier")->string, "concentration");
+
+  const Result late = dir.run("sim " + shell_quote(scene) + " --out late --quiet --classify-from 0.5");
+  EXPECT_EQ(late.code, 2);
+  EXPECT_TRUE(contains(late.err, "--classify-from")) << late.err;
+  EXPECT_FALSE(fs::exists(dir / "late/summary.json"));
+  // Without the flag there is no label.
+  const Result plain = dir.run("sim " + shell_quote(scene) + " --out plain --quiet");
+  EXPECT_EQ(plain.code, 0);
+  EXPECT_FALSE(read_json(dir / "plain/summary.json").get("regime"));
+}
+
+}  // namespace
