@@ -36,17 +36,23 @@ std::optional<Figure> snapshot_panels(Database& db, const ReportStudy& study, bo
   if (panels.empty()) return std::nullopt;
 
   const int n = static_cast<int>(panels.size());
-  // The pipe to scale: `along` pixels for its length, placed by explicit
-  // screen margins, so that a particle's radius in pixels is known.
-  const PipeView& first = panels.front().pipe;
+  // Each pipe to scale: `along` pixels for its length, `across_k` for its
+  // diameter, placed by explicit screen margins so that a particle's radius
+  // in pixels is known. Panels follow one another from the top (lying) or
+  // the left (standing).
   const int along = 1500;
-  const double px_per_m = along / first.length;
-  const int across = std::max(8, static_cast<int>(std::lround(first.diameter * px_per_m)));
   const int title_px = horizontal ? 22 : 48, gap = horizontal ? 10 : 40, edge = 20;
-  const int width = horizontal ? along + 2 * edge : n * (across + gap) + gap;
-  const int height = horizontal ? n * (across + title_px + gap) + gap : along + title_px + 2 * edge;
+  std::vector<int> across(n);
+  int stacked = gap;
+  for (int k = 0; k < n; ++k) {
+    across[k] = std::max(8, static_cast<int>(std::lround(panels[k].pipe.diameter * along / panels[k].pipe.length)));
+    stacked += across[k] + gap + (horizontal ? title_px : 0);
+  }
+  const int width = horizontal ? along + 2 * edge : stacked;
+  const int height = horizontal ? stacked : along + title_px + 2 * edge;
   auto body = [&](bool svg) {
     std::string b = "set multiplot\nunset key\nunset xtics\nunset ytics\nset style fill solid 1.0 noborder\n";
+    int offset = gap;  // pixels used by the panels before this one
     for (int k = 0; k < n; ++k) {
       const Panel& p = panels[k];
       const StudyRun& r = *p.run;
@@ -57,10 +63,11 @@ std::optional<Figure> snapshot_panels(Database& db, const ReportStudy& study, bo
                      : fmt::format("{} m/s\\n{}\\n{}", number(r.gas_velocity), number(r.loading), label);
       const double w = horizontal ? p.pipe.length : p.pipe.diameter, h = horizontal ? p.pipe.diameter : p.pipe.length;
       // The plot box in pixels from the bottom left.
-      const double x0 = horizontal ? edge : gap + k * (across + gap);
-      const double x1 = horizontal ? edge + along : x0 + across;
-      const double y1 = horizontal ? height - gap - k * (across + title_px + gap) - title_px : height - title_px - edge;
-      const double y0 = horizontal ? y1 - across : edge;
+      const double x0 = horizontal ? edge : offset, x1 = horizontal ? edge + along : offset + across[k];
+      const double y1 = horizontal ? height - offset - title_px : height - title_px - edge;
+      const double y0 = horizontal ? y1 - across[k] : edge;
+      offset += across[k] + gap + (horizontal ? title_px : 0);
+      const double px_per_m = along / p.pipe.length;
       const double radius = 0.5 * p.pipe.particle_diameter;
       b += fmt::format(
           "set lmargin at screen {:.5f}\nset rmargin at screen {:.5f}\nset bmargin at screen {:.5f}\n"
@@ -89,7 +96,7 @@ std::optional<Figure> snapshot_panels(Database& db, const ReportStudy& study, bo
   f.title = fmt::format("Snapshots, {} pipe", orientation);
   f.caption = fmt::format("The particles of each {} run at its last recorded frame, the pipe to scale ({} m x {} m), "
                           "coloured by the run's regime.",
-                          orientation, number(first.length), number(first.diameter));
+                          orientation, number(panels.front().pipe.length), number(panels.front().pipe.diameter));
   return f;
 }
 
