@@ -25,6 +25,13 @@ std::pair<double, double> cell_of(const std::vector<double>& v, std::size_t k, d
   return {lo, hi};
 }
 
+// gnuplot tics at each value, labelled as a reader sees it.
+std::string tics(const std::vector<double>& v) {
+  std::string out;
+  for (double x : v) out += fmt::format("{}\"{}\" {}", out.empty() ? "" : ", ", shown(x), number(x));
+  return out;
+}
+
 }  // namespace
 
 std::optional<Figure> phase_diagram(const ReportStudy& study, bool horizontal, const std::string& dir) {
@@ -118,7 +125,7 @@ std::optional<Figure> phase_diagram(const ReportStudy& study, bool horizontal, c
       "{}\n",
       gnuplot_quote(fmt::format("{}: {} pipe, {} runs", study.name, orientation, runs.size())),
       number(a.front() - 0.5 * sa), number(a.back() + 0.5 * sa), number(u.front() - 0.5 * su),
-      number(u.back() + 0.5 * su), fmt::join(a, ", "), fmt::join(u, ", "), plot);
+      number(u.back() + 0.5 * su), tics(a), tics(u), plot);
   write_file(dir, stem + ".gp",
              fmt::format("# {} phase diagram of study {}, drawn by `gnuplot {}.gp` in this folder.\n"
                          "# Written by pneumap report; restyle freely. Data: {}.dat (blocks named inside).\n",

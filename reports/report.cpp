@@ -156,7 +156,7 @@ ReportSummary write_report(const ReportOptions& opt) {
           "<td class=\"num\">{}</td><td>{}</td><td class=\"num\">{}</td><td>{}</td><td>{}</td>"
           "<td class=\"num\">{}</td><td>{}</td><td><code>{}</code></td><td>{}</td></tr>\n",
           has_expected ? (agrees ? "agrees" : "differs") : "", html(r.case_key), html(r.orientation),
-          number(r.gas_velocity), number(r.loading), r.particles, html(r.regime.empty() ? "-" : r.regime),
+          shown(r.gas_velocity), shown(r.loading), r.particles, html(r.regime.empty() ? "-" : r.regime),
           r.regime.empty() ? "-" : fmt::format("{:.2f}", r.confidence), html(has_expected ? r.expected : "-"),
           has_expected ? (agrees ? "yes" : "no") : "-",
           r.status == "pending" || r.status == "running" ? "-" : fmt::format("{:.1f}", r.wall_seconds),

@@ -53,4 +53,6 @@ std::string file_stem(const std::string& case_key) {
 
 std::string number(double v) { return fmt::format("{}", v); }
 
+std::string shown(double v) { return fmt::format("{:.3g}", v); }
+
 }  // namespace pneumap

@@ -43,7 +43,10 @@ const RegimeStyle& style_of_regime(const std::string& regime);  // "" -> "no res
 // A file name for a case key ("gas.velocity=10;particles.loading=0.08").
 std::string file_stem(const std::string& case_key);
 
-// Numbers as the reports write them: shortest round-trip form.
+// Numbers as the reports write them into data: shortest round-trip form.
 std::string number(double v);
+// Numbers as a reader sees them (titles, tics, tables): 3 significant
+// digits, so a loading of 0.0800478 (the count's) reads 0.08.
+std::string shown(double v);
 
 }  // namespace pneumap

@@ -58,9 +58,9 @@ std::optional<Figure> snapshot_panels(Database& db, const ReportStudy& study, bo
       const StudyRun& r = *p.run;
       const std::string label = r.regime.empty() ? r.status : r.regime;
       const std::string title =
-          horizontal ? fmt::format("U = {} m/s, loading {}: {}  (t = {} s, {} particles)", number(r.gas_velocity),
-                                   number(r.loading), label, number(p.t), p.particles)
-                     : fmt::format("{} m/s\\n{}\\n{}", number(r.gas_velocity), number(r.loading), label);
+          horizontal ? fmt::format("U = {} m/s, loading {}: {}  (t = {} s, {} particles)", shown(r.gas_velocity),
+                                   shown(r.loading), label, shown(p.t), p.particles)
+                     : fmt::format("{} m/s\\n{}\\n{}", shown(r.gas_velocity), shown(r.loading), label);
       const double w = horizontal ? p.pipe.length : p.pipe.diameter, h = horizontal ? p.pipe.diameter : p.pipe.length;
       // The plot box in pixels from the bottom left.
       const double x0 = horizontal ? edge : offset, x1 = horizontal ? edge + along : offset + across[k];

@@ -51,7 +51,7 @@ std::optional<Figure> time_series(Database& db, const StudyRun& run, const std::
   std::string body = fmt::format("set multiplot layout 3,1 title {}\nset grid lc rgb '#dddddd'\nset xrange [{}:{}]\n",
                                  gnuplot_quote(fmt::format("{}: {} (U = {} m/s, loading {})", run.case_key,
                                                            run.regime.empty() ? run.status : run.regime,
-                                                           number(run.gas_velocity), number(run.loading))),
+                                                           shown(run.gas_velocity), shown(run.loading))),
                                  number(t0), number(t1 > t0 ? t1 : t0 + 1));
   body += "set key outside right top\nset lmargin 10\nset rmargin 30\n";
   for (std::size_t k = 0; k < panels().size(); ++k) {
