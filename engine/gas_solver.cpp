@@ -666,6 +666,15 @@ GasStepReport GasSolver::step(double dt) {
 
 double GasSolver::mass_imbalance() const { return last_mass_imbalance_; }
 
+double GasSolver::pressure_drop() const {
+  double first = 0, last = 0;
+  for (int j = 0; j < grid_.ny; ++j) {
+    first += p[grid_.cell(0, j)];
+    last += p[grid_.cell(grid_.nx - 1, j)];
+  }
+  return (first - last) / grid_.ny;
+}
+
 double GasSolver::inflow_rate() const {
   if (settings_.boundary != GasBoundary::pipe) return 0.0;
   double eps_sum = 0;

@@ -113,6 +113,10 @@ class GasSolver {
   // direction), for output.
   void cell_velocity(int i, int j, double& ux, double& uy) const;
 
+  // Mean pressure of the first cell column less that of the last (Pa): the
+  // drop along the pipe between those cell centres.
+  double pressure_drop() const;
+
   // Discrete continuity imbalance of eq. (16) of the last step, largest
   // over the cells, in kg/s, and the inflow rate rho eps U width thickness.
   double mass_imbalance() const;

@@ -36,6 +36,11 @@ struct GasWatch {
   double max_continuity_ratio = 0;    // mass imbalance / inflow, after each step
   double max_cfl = 0;
   double wall_seconds = 0;            // spent in the gas stages
+  // The pressure drop along the pipe (GasSolver::pressure_drop) summed
+  // after each fluid step, for its mean over an interval: one step's drop
+  // carries the incompressible response to that step's porosity change and
+  // swings by far more than its mean.
+  double pressure_drop_sum = 0;       // Pa
 };
 
 // Beyond two cells per fluid step, the frozen gas field that the DEM

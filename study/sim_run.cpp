@@ -105,18 +105,6 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
   if (!f) throw std::runtime_error("cannot write " + path);
 }
 
-// Mean pressure of the first cell column less that of the last (Pa): the
-// drop along the pipe between those cell centres.
-double pressure_drop(const GasSolver& gas) {
-  const GasGrid& g = gas.grid();
-  double first = 0, last = 0;
-  for (int j = 0; j < g.ny; ++j) {
-    first += gas.p[g.cell(0, j)] / g.ny;
-    last += gas.p[g.cell(g.nx - 1, j)] / g.ny;
-  }
-  return first - last;
-}
-
 }  // namespace
 
 SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& particles, const SimOptions& opt) {
@@ -136,6 +124,8 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
   if (opt.classify_from) classifier.emplace(pipe_geometry(s));
   Frame seen;  // what the classifier sees of a recorded frame
   std::vector<SimResult::Point> series;
+  double drop_sum = 0;  // the gas watch's sums at the last frame
+  long drop_steps = 0;
   double snapshot_time = 0;
   std::vector<ParticleView> snapshot;
   auto record = [&] {
@@ -145,8 +135,14 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
       double vx = 0;
       for (const ParticleView& p : snap) vx += p.vx;
       series.push_back({"mean_solids_velocity", sim.time(), snap.empty() ? 0.0 : vx / snap.size()});
-      if (sim.gas() && sim.time() >= s.gas.start - 0.5 * sim.dt())
-        series.push_back({"pressure_drop", sim.time(), pressure_drop(*sim.gas())});
+      // The pressure drop: its mean over the fluid steps since the last frame.
+      if (sim.gas() && sim.gas_watch().fluid_steps > drop_steps) {
+        const GasWatch& g = sim.gas_watch();
+        series.push_back({"pressure_drop", sim.time(),
+                          (g.pressure_drop_sum - drop_sum) / static_cast<double>(g.fluid_steps - drop_steps)});
+        drop_sum = g.pressure_drop_sum;
+        drop_steps = g.fluid_steps;
+      }
       snapshot_time = sim.time();
       snapshot = snap;
       if (frames) frames->write(sim.time(), snap);

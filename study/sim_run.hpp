@@ -38,7 +38,8 @@ struct SimResult {
   std::optional<Classification> classification;
   // Per recorded frame: the solids' mean axial velocity (m/s) and, while
   // the gas flows, the pressure drop between the first and last cell
-  // columns (Pa): (name, t, value).
+  // columns (Pa) averaged over the fluid steps since the frame before:
+  // (name, t, value).
   struct Point {
     std::string name;
     double t, value;

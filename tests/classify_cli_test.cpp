@@ -222,3 +222,36 @@ TEST(ClassifyCli, SimClassifiesItsOwnFrames) {
 }
 
 }  // namespace
+
+namespace {
+
+// The pressure-drop series holds means over the fluid steps between
+// frames, so they compose: recorded every 0.01 s or every 0.05 s, the same
+// run's mean over 0.1-0.4 s is the same (a single step's drop swings by
+// tens of per cent, so instantaneous values would not agree). And it is
+// the bed's weight over the cross-section, roughly: the bed is still
+// settling into suspension in its first 0.4 s (the fluidised-bed tests
+// check the balance to 1 % over longer runs).
+TEST(ClassifyCli, PressureDropSeriesIsTheMeanBetweenFrames) {
+  TempDir dir;
+  dir.write("study.yaml", "study: fb\nscene:\n"
+                          "  pipe: {orientation: vertical, length: 0.2, diameter: 0.04, ends: periodic}\n"
+                          "  particles: {count: 200, init: random, seed: 5}\n"
+                          "  gas: {velocity: 3.0, start: 0.0, cell: 4.0e-3}\n"
+                          "  time: {duration: 0.4, fluid_dt: 1.0e-4}\n"
+                          "sweep: {output.every: [0.01, 0.05]}\n");
+  const Result r = dir.run("run study.yaml -j 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  pneumap::Database db((dir / "results/fb.sqlite").string(), pneumap::Database::Mode::read_only);
+  const auto means = db.query("SELECT r.case_key, AVG(s.value), COUNT(*) FROM series s JOIN runs r ON r.id = s.run_id "
+                              "WHERE s.name = 'pressure_drop' AND s.t > 0.1 + 1e-9 GROUP BY r.id ORDER BY r.case_key");
+  ASSERT_EQ(means.rows.size(), 2u);
+  EXPECT_EQ(*means.rows[0][2], "30");  // every 0.01 s: 0.11 ... 0.40
+  EXPECT_EQ(*means.rows[1][2], "6");   // every 0.05 s: 0.15 ... 0.40
+  const double fine = std::stod(*means.rows[0][1]), coarse = std::stod(*means.rows[1][1]);
+  EXPECT_NEAR(fine / coarse, 1.0, 1e-9);
+  const double weight_over_area = 200 * 1123 * M_PI / 6 * std::pow(2.8e-3, 3) * 9.81 / (0.04 * 2.8e-3);
+  EXPECT_NEAR(fine / weight_over_area, 1.0, 0.25);
+}
+
+}  // namespace
