@@ -1,5 +1,6 @@
 #include "reports/time_series.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 #include <map>
 #include <vector>
@@ -23,6 +24,25 @@ const std::vector<Panel>& panels() {
         "centroid_height"}},
   };
   return p;
+}
+
+// The y range of a panel: the values' own, unless the start-up (the
+// pressure drop's first 0.2 s after the gas starts reach hundreds of times
+// its steady value) would flatten the rest: then the 2nd to 98th
+// percentile of the later half of the points, padded, and a note of the
+// full range. "" = let gnuplot scale it.
+std::string robust_range(const std::vector<double>& in_time_order, std::string& note) {
+  note.clear();
+  if (in_time_order.size() < 20) return "";
+  std::vector<double> late(in_time_order.begin() + in_time_order.size() / 2, in_time_order.end());
+  std::vector<double> v = in_time_order;
+  std::sort(v.begin(), v.end());
+  std::sort(late.begin(), late.end());
+  const double lo = late[late.size() * 2 / 100], hi = late[late.size() * 98 / 100];
+  const double full = v.back() - v.front(), core = hi - lo;
+  if (!(full > 3 * core) || core <= 0) return "";
+  note = fmt::format("outside the range shown: {:.3g} to {:.3g}", v.front(), v.back());
+  return fmt::format("[{:.6g}:{:.6g}]", lo - 0.15 * core, hi + 0.15 * core);
 }
 
 }  // namespace
@@ -57,9 +77,11 @@ std::optional<Figure> time_series(Database& db, const StudyRun& run, const std::
   for (std::size_t k = 0; k < panels().size(); ++k) {
     const Panel& panel = panels()[k];
     std::string plot;
+    std::vector<double> values;
     for (const char* name : panel.names) {
       const auto it = index.find(name);
       if (it == index.end()) continue;
+      for (const auto& [t, v] : series[name]) values.push_back(v);
       plot += fmt::format("{}'{}.dat' index {} using 1:2 with lines lw 1.5 title '{}'", plot.empty() ? "plot " : ", ",
                           stem, it->second, name);
     }
@@ -70,7 +92,13 @@ std::optional<Figure> time_series(Database& db, const StudyRun& run, const std::
       body += "set label 1 'not recorded for this run' at graph 0.5, 0.5 center\nset yrange [0:1]\n"
               "plot -1 notitle\nunset label 1\nset autoscale y\n";
     } else {
+      std::string note;
+      // Clipping is for one series in time order (the classifier's shares stay in [0, 1]).
+      const std::string range = panel.names.size() == 1 ? robust_range(values, note) : std::string();
+      if (!range.empty())
+        body += fmt::format("set yrange {}\nset label 2 '{}' at graph 0.01, 0.93 left font ',8'\n", range, note);
       body += plot + "\n";
+      if (!range.empty()) body += "set autoscale y\nunset label 2\n";
     }
   }
   body += "unset multiplot";
