@@ -91,7 +91,6 @@ int cmd_run(const std::string& study_path, const std::string& db_path, int jobs,
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   const pneumap::RunSummary r = pneumap::run_study(study, {db_path, jobs, quiet, &interrupted});
-
   if (!quiet)
     std::fprintf(stderr, "%s: %d done, %d unstable, %d failed this time, %d already recorded; %s\n",
                  study.name.c_str(), r.done, r.unstable, r.failed, r.skipped, r.db_path.c_str());

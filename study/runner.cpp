@@ -178,9 +178,13 @@ RunSummary run_study(const Study& study, const RunOptions& opt) {
         result.wall_seconds = r.wall_seconds;
         result.metrics = r.metrics;
         result.output_dir = (fs::path(study.name) / folder_of(c.key)).string();
-        for (const SimResult::Point& p : r.series) result.series.push_back({p.name, p.t, p.value});
-        result.snapshot.t = r.snapshot_time;
-        for (const ParticleRecord& p : r.snapshot) result.snapshot.particles.push_back({p.id, p.x, p.y, p.vx, p.vy});
+        // An unstable run keeps its diagnostics (metrics, the reason, its
+        // folder) but no series or snapshot: nothing that reads as a result.
+        if (!r.unstable) {
+          for (const SimResult::Point& p : r.series) result.series.push_back({p.name, p.t, p.value});
+          result.snapshot.t = r.snapshot_time;
+          for (const ParticleRecord& p : r.snapshot) result.snapshot.particles.push_back({p.id, p.x, p.y, p.vx, p.vy});
+        }
         if (r.classification) add_classification(*r.classification, result);
       } catch (const std::exception& e) {
         result.status = "failed";

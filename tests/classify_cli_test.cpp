@@ -255,3 +255,37 @@ TEST(ClassifyCli, PressureDropSeriesIsTheMeanBetweenFrames) {
 }
 
 }  // namespace
+
+namespace {
+
+// An unstable case of a sweep is recorded as unstable with its reason and
+// diagnostics, and nothing that reads as a result: no label, no series, no
+// snapshot. Its stable neighbour has all three.
+TEST(ClassifyCli, UnstableCaseStoresNoResult) {
+  TempDir dir;
+  dir.write("study.yaml", "study: mixed\nscene:\n"
+                          "  pipe: {orientation: horizontal, length: 0.2, diameter: 0.04}\n"
+                          "  particles: {count: 50, init: random, seed: 3}\n"
+                          "  gas: {velocity: 20.0, start: 0.0}\n"
+                          "  time: {duration: 0.02}\n  output: {every: 0.005}\n"
+                          "sweep: {time.fluid_dt: [1.0e-4, 5.0e-4]}\n");
+  const Result r = dir.run("run study.yaml -j 2");
+  EXPECT_EQ(r.code, 3) << r.err;
+  pneumap::Database db((dir / "results/mixed.sqlite").string(), pneumap::Database::Mode::read_only);
+  const auto rows = db.query(
+      "SELECT r.status, (SELECT COUNT(*) FROM labels l WHERE l.run_id = r.id), "
+      "(SELECT COUNT(*) FROM series s WHERE s.run_id = r.id), (SELECT COUNT(*) FROM snapshots s WHERE s.run_id = r.id), "
+      "r.message FROM runs r ORDER BY r.case_key");
+  ASSERT_EQ(rows.rows.size(), 2u);
+  EXPECT_EQ(*rows.rows[0][0], "done");
+  EXPECT_EQ(*rows.rows[0][1], "1");
+  EXPECT_NE(*rows.rows[0][2], "0");
+  EXPECT_EQ(*rows.rows[0][3], "50");
+  EXPECT_EQ(*rows.rows[1][0], "unstable");
+  EXPECT_EQ(*rows.rows[1][1], "0");
+  EXPECT_EQ(*rows.rows[1][2], "0");
+  EXPECT_EQ(*rows.rows[1][3], "0");
+  EXPECT_TRUE(contains(*rows.rows[1][4], "CFL")) << *rows.rows[1][4];
+}
+
+}  // namespace
