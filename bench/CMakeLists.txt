@@ -11,4 +11,8 @@ if(benchmark_FOUND)
   # (the conjugate-gradient candidate) as maybe-uninitialised: a false
   # positive in a system header, silenced here only.
   target_compile_options(gas_step PRIVATE -Wno-maybe-uninitialized)
+  # classify_frame: the classifier's statistics of one frame, on generated frames.
+  add_executable(classify_frame classify_frame.cpp)
+  target_include_directories(classify_frame PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(classify_frame PRIVATE pneumap_classifiers benchmark::benchmark)
 endif()
