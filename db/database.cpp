@@ -212,14 +212,13 @@ void Database::add_pending_runs(std::int64_t study_id, const std::vector<RunRow>
   t.commit();
 }
 
-void Database::set_expected(std::int64_t study_id, const std::vector<std::pair<std::string, std::string>>& rows,
-                            const std::string& source) {
+void Database::set_expected(std::int64_t study_id, const std::vector<ExpectedRow>& rows) {
   Transaction t(db_);
   Statement(db_, "DELETE FROM expected WHERE study_id = ?1").bind(1, study_id).run();
   Statement s(db_, "INSERT INTO expected(study_id, case_key, regime, source) VALUES(?1, ?2, ?3, ?4)");
-  for (const auto& [key, regime] : rows) {
+  for (const ExpectedRow& e : rows) {
     sqlite3_reset(s.raw());
-    s.bind(1, study_id).bind(2, key).bind(3, regime).bind(4, source).run();
+    s.bind(1, study_id).bind(2, e.case_key).bind(3, e.regime).bind(4, e.source).run();
   }
   t.commit();
 }
@@ -334,7 +333,8 @@ std::vector<StudyRun> Database::study_runs(std::int64_t study_id) {
               "r.wall_seconds, r.message, r.scene, r.output_dir, "
               "(SELECT l.regime FROM labels l WHERE l.run_id = r.id ORDER BY l.rowid DESC LIMIT 1), "
               "(SELECT l.confidence FROM labels l WHERE l.run_id = r.id ORDER BY l.rowid DESC LIMIT 1), "
-              "(SELECT e.regime FROM expected e WHERE e.study_id = r.study_id AND e.case_key = r.case_key LIMIT 1) "
+              "(SELECT e.regime FROM expected e WHERE e.study_id = r.study_id AND e.case_key = r.case_key LIMIT 1), "
+              "(SELECT e.source FROM expected e WHERE e.study_id = r.study_id AND e.case_key = r.case_key LIMIT 1) "
               "FROM runs r WHERE r.study_id = ?1 ORDER BY r.orientation, r.gas_velocity, r.loading, r.id");
   s.bind(1, study_id);
   std::vector<StudyRun> out;
@@ -354,6 +354,7 @@ std::vector<StudyRun> Database::study_runs(std::int64_t study_id) {
     r.regime = s.text(11);
     r.confidence = sqlite3_column_double(s.raw(), 12);
     r.expected = s.text(13);
+    r.expected_source = s.text(14);
     out.push_back(std::move(r));
   }
   return out;

@@ -38,6 +38,11 @@ struct RunRow {
   std::string scene;        // the resolved scene, YAML text
 };
 
+// A label known from elsewhere for one case (the study's `expect` rows).
+struct ExpectedRow {
+  std::string case_key, regime, source;
+};
+
 struct ClaimedRun {
   std::int64_t id = 0;
   std::string case_key;
@@ -90,6 +95,7 @@ struct StudyRun {
   double gas_velocity = 0, loading = 0, wall_seconds = 0;
   int particles = 0;
   std::string regime, expected;  // "" when none
+  std::string expected_source;
   double confidence = 0;
 };
 
@@ -115,8 +121,8 @@ class Database {
   std::int64_t ensure_study(const std::string& name, const std::string& spec);
   // Adds the cases that are not there yet (a resumed sweep keeps its rows).
   void add_pending_runs(std::int64_t study_id, const std::vector<RunRow>& runs);
-  void set_expected(std::int64_t study_id, const std::vector<std::pair<std::string, std::string>>& key_regime,
-                    const std::string& source);
+  // Replaces the study's expected labels.
+  void set_expected(std::int64_t study_id, const std::vector<ExpectedRow>& rows);
   // Cases left `running` by a sweep that was killed go back to `pending`.
   int reset_running(std::int64_t study_id);
   // Takes the next pending case of the study and marks it running.

@@ -56,15 +56,15 @@ RunRow row_of(const StudyCase& c) {
 
 // The expected labels of the study as (case key, regime): a row applies to
 // every case whose swept values include all of the row's.
-std::vector<std::pair<std::string, std::string>> expected_of(const Study& s) {
-  std::vector<std::pair<std::string, std::string>> out;
+std::vector<ExpectedRow> expected_of(const Study& s) {
+  std::vector<ExpectedRow> out;
   for (const StudyCase& c : s.cases)
     for (const ExpectedLabel& e : s.expect) {
       const bool match = std::all_of(e.where.begin(), e.where.end(), [&](const auto& w) {
         if (w.first == "seed") return c.seeded && std::to_string(c.seed) == w.second;
         return std::find(c.values.begin(), c.values.end(), w) != c.values.end();
       });
-      if (match) out.emplace_back(c.key, e.regime);
+      if (match) out.push_back({c.key, e.regime, e.source});
     }
   return out;
 }
@@ -105,7 +105,7 @@ RunSummary run_study(const Study& study, const RunOptions& opt) {
     std::vector<RunRow> rows;
     for (const StudyCase& c : study.cases) rows.push_back(row_of(c));
     db.add_pending_runs(study_id, rows);
-    db.set_expected(study_id, expected_of(study), "study file");
+    db.set_expected(study_id, expected_of(study));
     db.reset_running(study_id);
     std::map<std::string, std::string> now;
     for (const RunRow& r : rows) now[r.case_key] = r.scene;

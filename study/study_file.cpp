@@ -183,7 +183,8 @@ void StudyReader::read_expect(const YAML::Node& expect) {
         if (!regime_names.count(label.regime))
           error(kv.second, "expect.regime", fmt::format("unknown regime '{}'", label.regime));
       } else if (k == "source") {
-        continue;
+        if (kv.second.IsScalar()) label.source = kv.second.Scalar();
+        else error(kv.second, "expect.source", "expected text naming where the label comes from");
       } else if (std::find(study_.swept_paths.begin(), study_.swept_paths.end(), k) == study_.swept_paths.end() &&
                  !(k == "seed" && !study_.seeds.empty())) {
         error(kv.first, "expect." + k, "not a swept path of this study");

@@ -48,6 +48,7 @@ struct StudyCase {
 struct ExpectedLabel {
   std::vector<std::pair<std::string, std::string>> where;  // path -> value text
   std::string regime;
+  std::string source = "study file";  // the row's source: text, when it has one
   int line = 0;
 };
 

@@ -470,7 +470,7 @@ TEST(Cli, QueryReadsAndCannotWrite) {
     const auto study = db.ensure_study("demo", "study: demo");
     db.add_pending_runs(study, {{"gas.velocity=10", "horizontal", 10, 0.16, 1000, 2e-6, 1, "scene"},
                                 {"gas.velocity=30", "horizontal", 30, 0.16, 1000, 2e-6, 1, "scene"}});
-    db.set_expected(study, {{"gas.velocity=10", "dunes"}}, "paper");
+    db.set_expected(study, {{"gas.velocity=10", "dunes", "paper"}});
   }
   const Result overview = dir.run("query --db " + shell_quote(db_path));
   EXPECT_EQ(overview.code, 0) << overview.err;

@@ -52,14 +52,14 @@ void make_fixture(const std::string& path) {
   const auto study = db.ensure_study("fixture", "study: fixture\n");
   const std::vector<FixtureRun> runs = fixture_runs();
   std::vector<pneumap::RunRow> rows;
-  std::vector<std::pair<std::string, std::string>> expected;
+  std::vector<pneumap::ExpectedRow> expected;
   for (const FixtureRun& r : runs) {
     rows.push_back({key_of(r), r.horizontal ? "horizontal" : "vertical", r.u, r.loading, 500, 2e-6, 1,
                     scene_text(r.horizontal)});
-    if (!r.expected.empty()) expected.emplace_back(key_of(r), r.expected);
+    if (!r.expected.empty()) expected.push_back({key_of(r), r.expected, "fixture, Fig. " + std::to_string(expected.size() + 1)});
   }
   db.add_pending_runs(study, rows);
-  db.set_expected(study, expected, "fixture");
+  db.set_expected(study, expected);
   unsigned seed = 1;
   while (const auto claimed = db.claim_next(study)) {
     const FixtureRun& r = *std::find_if(runs.begin(), runs.end(), [&](auto& f) { return key_of(f) == claimed->case_key; });
@@ -164,6 +164,7 @@ TEST(Report, DrawsEveryFigureWithItsDataAndAnIndex) {
   EXPECT_TRUE(contains(index, "Agreement with the expected labels: 6 of 7 runs")) << index.substr(0, 3000);
   EXPECT_TRUE(contains(index, "fixture/phase-horizontal.svg"));
   EXPECT_TRUE(contains(index, "fluid CFL 2.01 exceeds 2"));
+  EXPECT_TRUE(contains(index, "stratified<br><small>fixture, Fig. 1</small>")) << "the expected label's source";
   EXPECT_FALSE(contains(index, "http://")) << "index.html must work offline";
   EXPECT_FALSE(contains(index, "https://")) << "index.html must work offline";
 }

@@ -107,6 +107,7 @@ TEST_F(StudyFile, InlineBaseSceneAndExpectations) {
   ASSERT_EQ(s.expect.size(), 1u);
   EXPECT_EQ(s.expect[0].regime, "dispersed");
   EXPECT_EQ(s.expect[0].where[0].second, "14");
+  EXPECT_EQ(s.expect[0].source, "paper");
 }
 
 bool has(const std::vector<InputError>& errors, const std::string& file_end, int line, const std::string& key) {
@@ -184,6 +185,31 @@ TEST(ShippedStudies, LoadWithThePapersExpectations) {
   }
   EXPECT_EQ(horizontal.cases[1].key, "gas.velocity=10;particles.loading=0.16");
   EXPECT_EQ(horizontal.cases[1].scene.particles.count, 1013);
+
+  // Every row of the paper's table is an expect row of its study, with its
+  // regime and source, and there are no others.
+  std::ifstream csv(PNEUMAP_SOURCE_DIR "/../shared/reference/paper-regimes.csv");
+  ASSERT_TRUE(csv) << "../shared/reference/paper-regimes.csv";
+  std::string line;
+  std::getline(csv, line);  // orientation,gas_velocity,loading,particles,regime,source
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    if (line.empty()) continue;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+    ASSERT_EQ(f.size(), 6u) << line;
+    ++rows;
+    const Study& study = f[0] == "vertical" ? vertical : horizontal;
+    const auto match = std::find_if(study.expect.begin(), study.expect.end(), [&](const ExpectedLabel& e) {
+      return e.where == std::vector<std::pair<std::string, std::string>>{{"gas.velocity", f[1]},
+                                                                          {"particles.loading", f[2]}};
+    });
+    ASSERT_NE(match, study.expect.end()) << line;
+    EXPECT_EQ(match->regime, f[4]) << line;
+    EXPECT_EQ(match->source, f[5]) << line;
+  }
+  EXPECT_EQ(rows, static_cast<int>(horizontal.expect.size() + vertical.expect.size()));
 }
 
 }  // namespace
