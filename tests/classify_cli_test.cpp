@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fmt/format.h>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -250,7 +252,7 @@ TEST(ClassifyCli, PressureDropSeriesIsTheMeanBetweenFrames) {
   EXPECT_EQ(*means.rows[1][2], "6");   // every 0.05 s: 0.15 ... 0.40
   const double fine = std::stod(*means.rows[0][1]), coarse = std::stod(*means.rows[1][1]);
   EXPECT_NEAR(fine / coarse, 1.0, 1e-9);
-  const double weight_over_area = 200 * 1123 * M_PI / 6 * std::pow(2.8e-3, 3) * 9.81 / (0.04 * 2.8e-3);
+  const double weight_over_area = 200 * 1123 * std::numbers::pi / 6 * std::pow(2.8e-3, 3) * 9.81 / (0.04 * 2.8e-3);
   EXPECT_NEAR(fine / weight_over_area, 1.0, 0.25);
 }
 

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -153,7 +154,7 @@ inline double flat(double) { return 1.0; }
 inline int dilute_limit(const PipeGeometry& pipe, const std::function<double(double)>& weight) {
   double integral = 0;
   for (int k = 0; k < 1000; ++k) integral += weight((k + 0.5) / 1000) / 1000;
-  const double disc = 3.14159265358979 / 4 * pipe.particle_diameter * pipe.particle_diameter;
+  const double disc = std::numbers::pi / 4 * pipe.particle_diameter * pipe.particle_diameter;
   return static_cast<int>(0.2 * pipe.length * (pipe.diameter - pipe.particle_diameter) * integral / disc);
 }
 
