@@ -181,9 +181,8 @@ RunSummary run_study(const Study& study, const RunOptions& opt) {
         // An unstable run keeps its diagnostics (metrics, the reason, its
         // folder) but no series or snapshot: nothing that reads as a result.
         if (!r.unstable) {
-          for (const SimResult::Point& p : r.series) result.series.push_back({p.name, p.t, p.value});
-          result.snapshot.t = r.snapshot_time;
-          for (const ParticleRecord& p : r.snapshot) result.snapshot.particles.push_back({p.id, p.x, p.y, p.vx, p.vy});
+          result.series = r.series;
+          result.snapshot = r.snapshot;
         }
         if (r.classification) add_classification(*r.classification, result);
       } catch (const std::exception& e) {

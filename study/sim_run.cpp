@@ -123,11 +123,9 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
   std::optional<RegimeClassifier> classifier;
   if (opt.classify_from) classifier.emplace(pipe_geometry(s));
   Frame seen;  // what the classifier sees of a recorded frame
-  std::vector<SimResult::Point> series;
+  std::vector<SeriesPoint> series;
   double drop_sum = 0;  // the gas watch's sums at the last frame
   long drop_steps = 0;
-  double snapshot_time = 0;
-  std::vector<ParticleView> snapshot;
   auto record = [&] {
     const bool classify = classifier && sim.time() >= *opt.classify_from - 0.5 * sim.dt();
     {
@@ -143,8 +141,6 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
         drop_sum = g.pressure_drop_sum;
         drop_steps = g.fluid_steps;
       }
-      snapshot_time = sim.time();
-      snapshot = snap;
       if (frames) frames->write(sim.time(), snap);
       if (vtk) vtk->write(sim.time(), snap);
       if (classify) {
@@ -194,9 +190,11 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
 
   double drift = std::numeric_limits<double>::quiet_NaN();
   if (lossless && e0 != 0.0 && !sim.watch().unstable) drift = (sim.total_energy() - e0) / std::abs(e0);
-  SimResult r{sim.watch().unstable, cancelled, sim.watch().reason, wall, sim.steps(), {}, {}, std::move(series),
-              snapshot_time, {}};
-  for (const ParticleView& p : snapshot) r.snapshot.push_back({p.id, p.x, p.y, p.vx, p.vy});
+  SimResult r{sim.watch().unstable, cancelled, sim.watch().reason, wall, sim.steps(), {}, {}, std::move(series), {}};
+  if (!r.unstable && !cancelled) {  // a finished run ends on a recorded frame
+    r.snapshot.t = sim.time();
+    for (const ParticleView& p : sim.snapshot()) r.snapshot.particles.push_back({p.id, p.x, p.y, p.vx, p.vy});
+  }
   // An unstable or cancelled run is no result: it gets no label.
   if (classifier && classifier->frames() > 0 && !r.unstable && !cancelled) r.classification = classifier->result();
   write_summary((out / "summary.json").string(), s, sim, fig, wall, drift, cancelled, r.classification);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "classifiers/regime.hpp"
+#include "db/database.hpp"
 #include "engine/params.hpp"
 
 namespace pneumap {
@@ -38,16 +39,11 @@ struct SimResult {
   std::optional<Classification> classification;
   // Per recorded frame: the solids' mean axial velocity (m/s) and, while
   // the gas flows, the pressure drop between the first and last cell
-  // columns (Pa) averaged over the fluid steps since the frame before:
-  // (name, t, value).
-  struct Point {
-    std::string name;
-    double t, value;
-  };
-  std::vector<Point> series;
-  // The last recorded frame (the report's snapshot).
-  double snapshot_time = 0;
-  std::vector<ParticleRecord> snapshot;
+  // columns (Pa) averaged over the fluid steps since the frame before.
+  std::vector<SeriesPoint> series;
+  // The last recorded frame (the report's snapshot), of a run that
+  // finished: empty when it went unstable or was cancelled.
+  Snapshot snapshot;
 };
 
 // Runs the scene; throws std::runtime_error when an output cannot be written.

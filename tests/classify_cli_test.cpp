@@ -192,9 +192,6 @@ TEST(ClassifyCli, StudyWindowAfterTheEndIsBadInput) {
   EXPECT_FALSE(fs::exists(dir / "results/late.sqlite"));
 }
 
-}  // namespace
-
-namespace {
 
 // `pneumap sim --classify-from`: the label on stdout and in summary.json;
 // a window after the end is bad input before anything runs.
@@ -223,9 +220,6 @@ TEST(ClassifyCli, SimClassifiesItsOwnFrames) {
   EXPECT_FALSE(read_json(dir / "plain/summary.json").get("regime"));
 }
 
-}  // namespace
-
-namespace {
 
 // The pressure-drop series holds means over the fluid steps between
 // frames, so they compose: recorded every 0.01 s or every 0.05 s, the same
@@ -256,9 +250,6 @@ TEST(ClassifyCli, PressureDropSeriesIsTheMeanBetweenFrames) {
   EXPECT_NEAR(fine / weight_over_area, 1.0, 0.25);
 }
 
-}  // namespace
-
-namespace {
 
 // An unstable case of a sweep is recorded as unstable with its reason and
 // diagnostics, and nothing that reads as a result: no label, no series, no
