@@ -13,19 +13,32 @@ namespace pneumap {
 
 enum class Orientation { vertical, horizontal };
 enum class Ends { closed, periodic, closed_until_gas };
-enum class DampingIs { ratio, coefficient };
+// What a contact block's `damping` number means (engine/contact/damping.hpp).
+enum class DampingIs { ratio, coefficient, restitution, tsuji };
+// The normal force law of a contact (engine/contact/): eqs. (3)-(6) as
+// written, or Hertz-Mindlin.
+enum class NormalModel { linear, hertz };
 enum class Integrator { verlet, velocity_verlet };
 enum class InitKind { block, random, list, file };
 
 // One contact law (eqs. 3-6 and 12): particle-particle or particle-wall.
+// The fields a model does not use keep their defaults (the scene reader
+// refuses them when given).
 struct ContactLaw {
-  double stiffness = 5.0e3;             // N/m, normal spring kappa_n
-  double tangential_stiffness = 5.0e3;  // N/m, kappa_t
-  double damping = 0.35;                // eta: a ratio or N s/m, see damping_is
+  NormalModel model = NormalModel::linear;
+  double stiffness = 5.0e3;             // N/m, normal spring kappa_n (linear)
+  double tangential_stiffness = 5.0e3;  // N/m, kappa_t (linear)
+  double youngs_modulus = 1.0e9;        // Pa, E (hertz; under wall: the wall's material)
+  double poisson_ratio = 0.3;           // nu (hertz)
+  double damping = 0.35;                // what damping_is says it is
   DampingIs damping_is = DampingIs::ratio;
   double friction = 0.3;                // tan(phi), Coulomb
   double cohesion = 0.0;                // N, c: added to the Coulomb limit
   double rolling_friction = 0.0;        // m, mu_r (eq. 12)
+  // m/s: the impact speed at which a law whose collision time depends on
+  // speed (hertz) is timed for dt: auto, the stability limit and check
+  // (resolved from auto by the scene reader).
+  double reference_speed = 1.0;
 };
 
 // A particle's initial state, a row of `particles.list` or of a frames file.

@@ -8,6 +8,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "engine/contact/rolling.hpp"
+#include "stability.hpp"
+
 namespace pneumap {
 namespace {
 
@@ -49,8 +52,8 @@ Simulation::Simulation(const SceneParams& scene, const std::vector<ParticleInit>
     p_.id[i] = static_cast<std::int32_t>(i);
   }
 
-  contact_.pair = resolve_coefficients(scene.contact, 0.5 * mass_);
-  contact_.wall = resolve_coefficients(scene.wall, mass_);
+  contact_.pair = pair_contact_model(scene);
+  contact_.wall = wall_contact_model(scene);
   contact_.radius = R;
   contact_.dt = dt_;
   contact_.length = scene.pipe.length;
@@ -62,7 +65,6 @@ Simulation::Simulation(const SceneParams& scene, const std::vector<ParticleInit>
   integ_.gx = scene.gravity[0];
   integ_.gy = scene.gravity[1];
   integrator_ = select_integrator(scene.time.integrator, integ_.gx != 0.0 || integ_.gy != 0.0);
-  rolling_ = contact_.pair.rolling > 0 || contact_.wall.rolling > 0;
 
   periodic_from_ = periodic_from(scene);
   if (scene.gas.enabled) {
@@ -97,34 +99,22 @@ Simulation::Simulation(const SceneParams& scene, const std::vector<ParticleInit>
 
 void Simulation::configure_ends(bool periodic) {
   periodic_ = periodic;
-  (periodic ? ever_periodic_ : ever_closed_) = true;
   const double d = scene_.particles.diameter;
   neighbours_.configure(scene_.pipe.length, scene_.pipe.diameter, d, neighbour_skin_diameters * d, periodic);
-  const bool onset = scene_.time.contact_onset;
-  const ContactCoefficients& c = contact_.pair;
-  const ContactCoefficients& w = contact_.wall;
-  pair_kernel_ = select_pair_kernel(c.has_tangential(), c.cohesion > 0, c.rolling > 0, periodic, onset);
-  wall_kernel_ = select_wall_kernel(w.has_tangential(), w.cohesion > 0, w.rolling > 0, !periodic, onset);
+  build_plan();
   neighbours_.rebuild(p_);
 }
 
+void Simulation::build_plan() {
+  plan_ = plan_step(scene_, contact_.pair, contact_.wall, periodic_, gas_on_);
+  pair_kernel_ = select_pair_kernel(contact_.pair, plan_.pair, plan_.periodic);
+  wall_kernel_ = select_wall_kernel(contact_.wall, plan_.wall, !plan_.periodic);
+}
+
 std::vector<std::string> Simulation::stages() const {
-  const ContactCoefficients& c = contact_.pair;
-  const ContactCoefficients& w = contact_.wall;
-  std::vector<std::string> s = {"neighbour_list", "contact"};
-  if (c.has_tangential() || w.has_tangential()) s.push_back("friction");
-  if (c.cohesion > 0 || w.cohesion > 0) s.push_back("cohesion");
-  if (scene_.time.contact_onset) s.push_back("contact_onset");
-  s.push_back("walls");
-  if (ever_closed_) s.push_back("end_walls");
-  if (rolling_) s.push_back("rolling_friction");
-  if (integ_.gx != 0.0 || integ_.gy != 0.0) s.push_back("gravity");
-  if (gas_) {
-    s.insert(s.end(), {"gas", "porosity", "drag"});
-    if (scene_.gas.pressure_gradient_force) s.push_back("pressure_gradient_force");
-  }
-  s.push_back(scene_.time.integrator == Integrator::verlet ? "verlet" : "velocity_verlet");
-  if (ever_periodic_) s.push_back("periodic_ends");
+  std::vector<std::string> s;
+  for (int k = 0; k < stage_count; ++k)
+    if (ran_.test(k)) s.emplace_back(stage_name(static_cast<Stage>(k)));
   return s;
 }
 
@@ -136,14 +126,16 @@ void Simulation::step() {
   std::fill(p_.fx.begin(), p_.fx.end(), 0.0);
   std::fill(p_.fy.begin(), p_.fy.end(), 0.0);
   std::fill(p_.torque.begin(), p_.torque.end(), 0.0);
-  if (rolling_) std::fill(p_.rolling_torque.begin(), p_.rolling_torque.end(), 0.0);
+  if (plan_.rolling) std::fill(p_.rolling_torque.begin(), p_.rolling_torque.end(), 0.0);
 
   if (gas_ && !gas_on_ && time() >= scene_.gas.start - 0.5 * dt_) {
     gas_on_ = true;
     gas_->start_uniform();
     steps_since_fluid_ = fluid_substeps_;
+    build_plan();
   }
-  if (gas_on_) {
+  ran_ |= plan_.stages;
+  if (plan_.gas) {
     if (steps_since_fluid_ >= fluid_substeps_) fluid_step();
     if (watch_.unstable) return;
     const auto t0 = std::chrono::steady_clock::now();
@@ -155,9 +147,9 @@ void Simulation::step() {
   ContactWatch cw;
   pair_kernel_(p_, neighbours_, contact_, cw);
   wall_kernel_(p_, neighbours_, contact_, cw);
-  if (rolling_) apply_rolling_friction();
+  if (plan_.rolling) apply_rolling_friction(p_, inertia_, dt_);
   integrator_(p_, integ_, steps_ == 0);
-  if (periodic_) wrap_periodic();
+  if (plan_.periodic) wrap_periodic();
   ++steps_;
 
   const double ratio = cw.max_overlap / scene_.particles.diameter;
@@ -218,20 +210,6 @@ bool Simulation::advance_to(double t_end) {
   while (steps_ < target && !watch_.unstable) step();
   if (!watch_.unstable) check_state();
   return !watch_.unstable;
-}
-
-// Eq. (12): each contact resists the spin of both its particles with a
-// torque mu_r |f_cn| against omega (the contact stage summed them). The
-// torque is capped so that on its own it can stop the spin within one
-// step but never reverse it.
-void Simulation::apply_rolling_friction() {
-  const int n = static_cast<int>(p_.size());
-  const double stop = inertia_ / dt_;
-  for (int i = 0; i < n; ++i) {
-    const double w = p_.omega[i];
-    const double m = std::min(p_.rolling_torque[i], stop * std::abs(w));
-    p_.torque[i] -= std::copysign(m, w);
-  }
 }
 
 void Simulation::wrap_periodic() {
@@ -314,8 +292,6 @@ double Simulation::potential_energy() const {
 
 double Simulation::elastic_energy() const {
   const double R = contact_.radius, contact = 2 * R, L = scene_.pipe.length;
-  const ContactCoefficients& c = contact_.pair;
-  const ContactCoefficients& w = contact_.wall;
   double e = 0;
   for (std::size_t i = 0; i < p_.size(); ++i) {
     for (int k = neighbours_.first[i]; k < neighbours_.first[i + 1]; ++k) {
@@ -325,15 +301,13 @@ double Simulation::elastic_energy() const {
       const double dy = p_.y[j] - p_.y[i];
       const double r = std::hypot(dx, dy);
       if (r >= contact) continue;
-      e += 0.5 * c.kn * (contact - r) * (contact - r);
-      if (c.has_tangential()) e += 0.5 * c.kt * neighbours_.history[k] * neighbours_.history[k];
+      e += pneumap::elastic_energy(contact_.pair, contact - r, neighbours_.history[k]);
     }
     const double gaps[4] = {p_.y[i], scene_.pipe.diameter - p_.y[i], p_.x[i], L - p_.x[i]};
     for (int k = 0; k < (periodic_ ? 2 : 4); ++k) {
       const double delta = R - gaps[k];
       if (delta <= 0) continue;
-      e += 0.5 * w.kn * delta * delta;
-      if (w.has_tangential()) e += 0.5 * w.kt * p_.wall_history[k][i] * p_.wall_history[k][i];
+      e += pneumap::elastic_energy(contact_.wall, delta, p_.wall_history[k][i]);
     }
   }
   return e;

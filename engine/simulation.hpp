@@ -2,10 +2,10 @@
 // One DEM run: the particle state, the step built from the scene, and the
 // stability watch.
 //
-// The step is a fixed list of stages chosen once at construction from what
-// the scene enables (DESIGN.md): a scene without friction has no friction
-// term and no contact history, one without rolling friction no rolling
-// stage, and so on. stages() names what runs.
+// The step is a fixed list of stages chosen from what the scene enables
+// (DESIGN.md, engine/step_plan.hpp): a scene without friction has no
+// friction term and no contact history, one without rolling friction no
+// rolling stage, and so on. stages() names what ran.
 //
 // Sample use:
 //   Simulation sim(scene, place_particles(scene));
@@ -16,13 +16,14 @@
 #include <string>
 #include <vector>
 
-#include "contact_kernels.hpp"
+#include "engine/contact/kernels.hpp"
 #include "coupling.hpp"
 #include "gas_solver.hpp"
 #include "integrators.hpp"
 #include "neighbour_list.hpp"
 #include "params.hpp"
 #include "particles.hpp"
+#include "step_plan.hpp"
 
 namespace pneumap {
 
@@ -80,6 +81,7 @@ class Simulation {
   bool periodic() const { return periodic_; }
 
   // The physics terms and stages this run has executed, in step order.
+  // (The stages of the plans that ran at least one step.)
   std::vector<std::string> stages() const;
 
   // Particles sorted by id.
@@ -99,6 +101,8 @@ class Simulation {
 
   // Direct state access for tests and the engine's own stages.
   const Particles& particles() const { return p_; }
+  const StepPlan& plan() const { return plan_; }
+  const ContactContext& contact() const { return contact_; }
 
   // The gas phase, null for scenes without gas; it flows from gas.start.
   const GasSolver* gas() const { return gas_.get(); }
@@ -110,10 +114,10 @@ class Simulation {
 
  private:
   void configure_ends(bool periodic);
+  void build_plan();
   void check_state();
   void mark_unstable(const std::string& why);
   void wrap_periodic();
-  void apply_rolling_friction();
   void fluid_step();
   Velocity velocity(std::size_t slot) const;  // at time(), second order
 
@@ -125,9 +129,9 @@ class Simulation {
   PairKernel pair_kernel_ = nullptr;
   WallKernel wall_kernel_ = nullptr;
   IntegratorKernel integrator_ = nullptr;
-  bool rolling_ = false;
+  StepPlan plan_;
+  std::bitset<stage_count> ran_;  // stages of every plan that ran a step
   bool periodic_ = false;
-  bool ever_closed_ = false, ever_periodic_ = false;
   double periodic_from_ = 0;  // s: when the ends open (infinity: never)
   double dt_ = 0;
   long steps_ = 0;

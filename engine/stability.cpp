@@ -7,61 +7,58 @@
 
 namespace pneumap {
 
-double damping_coefficient(const ContactLaw& law, double m_eff, double kappa) {
-  if (law.damping_is == DampingIs::coefficient) return law.damping;
-  return law.damping * 2.0 * std::sqrt(m_eff * kappa);
-}
-
 // Largest stable step of an explicit second-order scheme on a damped
 // oscillator x'' + 2 zeta omega x' + omega^2 x = 0: omega dt < 2 (sqrt(1 + zeta^2) - zeta).
 static double oscillator_dt_limit(double omega, double zeta) {
   return 2.0 / omega * (std::sqrt(1.0 + zeta * zeta) - zeta);
 }
 
-ContactTimes contact_times(const ContactLaw& law, double m_eff, double inertia_per_mass_r2) {
-  ContactTimes t;
-  const double kn = law.stiffness;
-  const double eta_n = damping_coefficient(law, m_eff, kn);
-  t.omega_0 = std::sqrt(kn / m_eff);
-  t.damping_ratio = eta_n / (2.0 * std::sqrt(m_eff * kn));
-  const double z = t.damping_ratio;
-  if (z < 1.0) {
-    const double omega_d = t.omega_0 * std::sqrt(1.0 - z * z);
-    t.collision_time = std::numbers::pi / omega_d;
-    t.restitution = std::exp(-std::numbers::pi * z / std::sqrt(1.0 - z * z));
-  } else {
-    t.collision_time = std::numbers::pi / t.omega_0;  // overdamped: no rebound
-    t.restitution = 0.0;
-  }
-  double limit = oscillator_dt_limit(t.omega_0, z);
-  // Tangential mode: the contact point of a sphere moves with an effective
-  // mass m_eff / (1 + m R^2 / I) = m_eff * I/(I + m R^2), so it rings faster.
-  const double kt = law.tangential_stiffness;
-  if (kt > 0 && (law.friction > 0 || law.cohesion > 0)) {
-    const double m_t = m_eff * inertia_per_mass_r2 / (1.0 + inertia_per_mass_r2);
-    const double eta_t = damping_coefficient(law, m_eff, kt);
-    const double omega_t = std::sqrt(kt / m_t);
-    const double zeta_t = eta_t / (2.0 * std::sqrt(m_t * kt));
-    limit = std::min(limit, oscillator_dt_limit(omega_t, zeta_t));
-  }
-  t.critical_dt = limit;
-  return t;
+ContactTimes contact_times(const ContactModel& model, double speed, double inertia_per_mass_r2) {
+  return std::visit(
+      [&](const auto& law) {
+        ContactTimes t;
+        const double m_eff = law.surface.m_eff;
+        const ImpactFigures impact = law.impact(speed);
+        const double peak = law.peak_overlap(speed);
+        const ContactState s = law.at(peak);
+        const double kn = law.normal_stiffness(peak);
+        t.impact_speed = speed;
+        t.omega_0 = std::sqrt(kn / m_eff);
+        t.damping_ratio = s.eta_n / (2.0 * std::sqrt(m_eff * kn));
+        t.collision_time = impact.duration;
+        t.restitution = impact.restitution;
+        double limit = oscillator_dt_limit(t.omega_0, t.damping_ratio);
+        // Tangential mode: the contact point of a sphere moves with an effective
+        // mass m_eff / (1 + m R^2 / I) = m_eff * I/(I + m R^2), so it rings faster.
+        if (s.kt > 0 && law.surface.has_tangential()) {
+          const double m_t = m_eff * inertia_per_mass_r2 / (1.0 + inertia_per_mass_r2);
+          const double omega_t = std::sqrt(s.kt / m_t);
+          const double zeta_t = s.eta_t / (2.0 * std::sqrt(m_t * s.kt));
+          limit = std::min(limit, oscillator_dt_limit(omega_t, zeta_t));
+        }
+        t.critical_dt = limit;
+        return t;
+      },
+      model);
 }
 
 // A particle in a close-packed plane spinning against its six contacts:
 // I w'' = -6 R^2 (kt w + eta_t w'). Its frequency is sqrt(6 kt R^2 / I),
 // about 1.5 times the pair's tangential one, and its damping ratio near 1
 // at Table 1's values, which makes it the strictest limit of a dense bed.
-static double packed_rotation_limit(const ContactLaw& law, double m, double i_over_mr2) {
-  if (!(law.friction > 0 || law.cohesion > 0) || law.tangential_stiffness <= 0)
-    return std::numeric_limits<double>::infinity();
-  constexpr double contacts = 6.0;
-  const double kt = law.tangential_stiffness;
-  const double eta_t = damping_coefficient(law, 0.5 * m, kt);
-  const double inertia_over_r2 = i_over_mr2 * m;  // I / R^2
-  const double omega = std::sqrt(contacts * kt / inertia_over_r2);
-  const double zeta = contacts * eta_t / inertia_over_r2 / (2.0 * omega);
-  return oscillator_dt_limit(omega, zeta);
+// (kt and eta_t of the pair law at its stiffest state.)
+static double packed_rotation_limit(const ContactModel& pair, double speed, double m, double i_over_mr2) {
+  return std::visit(
+      [&](const auto& law) {
+        const ContactState s = law.at(law.peak_overlap(speed));
+        if (!law.surface.has_tangential() || s.kt <= 0) return std::numeric_limits<double>::infinity();
+        constexpr double contacts = 6.0;
+        const double inertia_over_r2 = i_over_mr2 * m;  // I / R^2
+        const double omega = std::sqrt(contacts * s.kt / inertia_over_r2);
+        const double zeta = contacts * s.eta_t / inertia_over_r2 / (2.0 * omega);
+        return oscillator_dt_limit(omega, zeta);
+      },
+      pair);
 }
 
 StabilityFigures stability_figures(const SceneParams& s) {
@@ -69,11 +66,12 @@ StabilityFigures stability_figures(const SceneParams& s) {
   const double m = particle_mass(s.particles);
   const double r = 0.5 * s.particles.diameter;
   const double i_over_mr2 = particle_inertia(s.particles) / (m * r * r);
-  f.pair = contact_times(s.contact, 0.5 * m, i_over_mr2);
-  f.wall = contact_times(s.wall, m, i_over_mr2);
+  const ContactModel pair = pair_contact_model(s);
+  f.pair = contact_times(pair, s.contact.reference_speed, i_over_mr2);
+  f.wall = contact_times(wall_contact_model(s), s.wall.reference_speed, i_over_mr2);
   f.collision_time = std::min(f.pair.collision_time, f.wall.collision_time);
   f.packed_normal_dt = f.pair.critical_dt / close_packing_frequency_factor;
-  f.packed_rotation_dt = packed_rotation_limit(s.contact, m, i_over_mr2);
+  f.packed_rotation_dt = packed_rotation_limit(pair, s.contact.reference_speed, m, i_over_mr2);
   struct Limit {
     double dt;
     const char* mode;

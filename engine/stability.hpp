@@ -1,32 +1,37 @@
 #pragma once
-// Time-step figures of the linear spring-dashpot contact law, before a run.
+// Time-step figures of a scene's contact laws, before a run.
 //
-// collision_time is the duration of a binary impact, pi/omega_d with
-// omega_d = omega_0 sqrt(1 - zeta^2), omega_0 = sqrt(kappa_n / m_eff)
-// (m_eff = m/2 for a pair, m against a wall). It is the time scale every
-// dt is measured against. critical_dt is the largest dt the explicit
-// integrators can take without the contact oscillation growing.
+// collision_time is the duration of a binary impact (linear law: pi/omega_d
+// with omega_d = omega_0 sqrt(1 - zeta^2), omega_0 = sqrt(kappa_n / m_eff),
+// m_eff = m/2 for a pair, m against a wall; a Hertz law's depends on the
+// impact speed and is taken at the law's reference_speed). It is the time
+// scale every dt is measured against. critical_dt is the largest dt the
+// explicit integrators can take without the contact oscillation growing,
+// taken at the stiffest state of the impact (for Hertz, its deepest overlap
+// at the reference speed).
 
 #include <string>
 
+#include "engine/contact/contact_model.hpp"
 #include "params.hpp"
 
 namespace pneumap {
 
-// Damping coefficient eta (N s/m) of a law for a given effective mass and
-// spring: `ratio` reads damping as a fraction of 2 sqrt(m_eff kappa).
-double damping_coefficient(const ContactLaw& law, double m_eff, double kappa);
-
 struct ContactTimes {
-  double omega_0 = 0;         // rad/s, undamped normal frequency
-  double damping_ratio = 0;   // zeta of the normal mode
-  double collision_time = 0;  // s, pi / omega_d
-  double restitution = 0;     // exp(-pi zeta / sqrt(1 - zeta^2)); 0 if overdamped
+  double impact_speed = 0;    // m/s, the speed the figures are for
+  double omega_0 = 0;         // rad/s, undamped normal frequency (at the deepest overlap)
+  double damping_ratio = 0;   // zeta of the normal mode (likewise)
+  double collision_time = 0;  // s, duration of a head-on impact at impact_speed
+  double restitution = 0;     // of that impact; 0 if overdamped
   double critical_dt = 0;     // s, stability limit of this contact, normal and tangential
 };
 
-// m_eff: m/2 for two equal particles, m for a particle on a wall.
-ContactTimes contact_times(const ContactLaw& law, double m_eff, double inertia_per_mass_r2);
+ContactTimes contact_times(const ContactModel& law, double impact_speed, double inertia_per_mass_r2);
+
+// Why a run went unstable: beyond half a diameter of overlap the contact
+// normal, taken from the centres, no longer describes the contact, and
+// particles pass through one another.
+inline constexpr double unstable_overlap_ratio = 0.5;
 
 struct StabilityFigures {
   ContactTimes pair;

@@ -17,6 +17,7 @@
 #include <fmt/ranges.h>
 
 #include "engine/initial.hpp"
+#include "engine/names.hpp"
 #include "engine/stability.hpp"
 #include "study/frames_file.hpp"
 
@@ -146,7 +147,7 @@ struct Section {
 };
 
 // Admissible values of a number.
-enum class Range { any, positive, non_negative, unit_interval, at_least_one };
+enum class Range { any, positive, non_negative, unit_interval, at_least_one, poisson };
 
 std::optional<std::string> range_problem(double v, Range r) {
   switch (r) {
@@ -155,6 +156,7 @@ std::optional<std::string> range_problem(double v, Range r) {
     case Range::non_negative: if (v >= 0) return std::nullopt; return "must be >= 0";
     case Range::unit_interval: if (v > 0 && v <= 1) return std::nullopt; return "must be in (0, 1]";
     case Range::at_least_one: if (v >= 1) return std::nullopt; return "must be >= 1";
+    case Range::poisson: if (v > -1 && v < 0.5) return std::nullopt; return "must be in (-1, 0.5)";
   }
   return std::nullopt;
 }
@@ -162,30 +164,25 @@ std::optional<std::string> range_problem(double v, Range r) {
 template <class E>
 using Choices = std::vector<std::pair<std::string_view, E>>;
 
-const Choices<Orientation> orientation_names = {{"vertical", Orientation::vertical},
-                                                {"horizontal", Orientation::horizontal}};
-const Choices<Ends> ends_names = {
-    {"closed", Ends::closed}, {"periodic", Ends::periodic}, {"closed_until_gas", Ends::closed_until_gas}};
-const Choices<DampingIs> damping_is_names = {{"ratio", DampingIs::ratio}, {"coefficient", DampingIs::coefficient}};
-const Choices<Integrator> integrator_names = {{"verlet", Integrator::verlet},
-                                              {"velocity_verlet", Integrator::velocity_verlet}};
-const Choices<InitKind> init_names = {
-    {"block", InitKind::block}, {"random", InitKind::random}, {"list", InitKind::list}, {"file", InitKind::file}};
 const Choices<std::string> drag_names = {{"di_felice", "di_felice"}};
 
 const KeyList root_keys = {"name", "pipe", "gravity", "particles", "contact", "wall", "gas", "time", "output"};
 const KeyList pipe_keys = {"orientation", "length", "diameter", "thickness", "ends"};
 const KeyList particle_keys = {"count", "loading", "diameter", "density", "init",
                                "spacing", "seed", "list", "file"};
-const KeyList contact_keys = {"stiffness", "tangential_stiffness", "damping", "damping_is",
-                              "friction", "cohesion", "rolling_friction"};
+const KeyList contact_keys = {"model", "stiffness", "tangential_stiffness", "youngs_modulus", "poisson_ratio",
+                              "damping", "damping_is", "friction", "cohesion", "rolling_friction",
+                              "reference_speed"};
+// The keys only one normal law reads (the others refuse them).
+const KeyList linear_only_keys = {"stiffness", "tangential_stiffness"};
+const KeyList hertz_only_keys = {"youngs_modulus", "poisson_ratio"};
 const KeyList gas_keys = {"density", "viscosity", "velocity", "start", "cell", "drag", "pressure_gradient_force",
                           "tolerance", "max_iterations"};
 const KeyList time_keys = {"duration", "dt", "fluid_dt", "integrator", "contact_onset"};
 const KeyList output_keys = {"every", "frames", "gas", "vtk"};
 
-template <class E>
-std::string choice_list(const Choices<E>& choices) {
+template <class Table>
+std::string choice_list(const Table& choices) {
   std::vector<std::string_view> names;
   for (const auto& choice : choices) names.push_back(choice.first);
   return fmt::format("{}", fmt::join(names, "|"));
@@ -220,8 +217,8 @@ class SceneReader {
   bool read_count(const Section& sec, std::string_view name, int& out);
   bool read_seed(const Section& sec, std::string_view name, std::uint64_t& out);
   bool read_text(const Section& sec, std::string_view name, std::string& out);
-  template <class E>
-  bool read_choice(const Section& sec, std::string_view name, const Choices<E>& choices, E& out);
+  template <class Table, class E>
+  bool read_choice(const Section& sec, std::string_view name, const Table& choices, E& out);
   // `auto` or a number: nullopt for auto, absent or wrong.
   std::optional<double> read_auto(const Section& sec, std::string_view name, Range range);
 
@@ -229,6 +226,7 @@ class SceneReader {
   void read_pipe(const Section& pipe, SceneParams& s);
   void read_particles(const Section& particles, SceneParams& s);
   void read_contact_laws(const Section& contact, const Section& wall, SceneParams& s);
+  void resolve_reference_speed(SceneParams& s);
   void read_gravity(const Section& root, SceneParams& s);
   void read_gas(const Section& gas, SceneParams& s);
   std::optional<double> read_time(const Section& time, SceneParams& s);
@@ -253,6 +251,8 @@ class SceneReader {
   };
   std::vector<RowSource> particle_rows_;
   std::string particle_file_;  // init: file, the resolved path
+  // contact.reference_speed and the wall's as given (nullopt: auto).
+  std::optional<double> reference_speed_given_[2];
 };
 
 bool SceneReader::clean(std::initializer_list<std::string_view> prefixes) const {
@@ -369,8 +369,8 @@ bool SceneReader::read_text(const Section& sec, std::string_view name, std::stri
   return true;
 }
 
-template <class E>
-bool SceneReader::read_choice(const Section& sec, std::string_view name, const Choices<E>& choices, E& out) {
+template <class Table, class E>
+bool SceneReader::read_choice(const Section& sec, std::string_view name, const Table& choices, E& out) {
   const YAML::Node* n = sec.find(name);
   if (!n) return false;
   if (n->IsScalar())
@@ -413,29 +413,77 @@ void SceneReader::read_particles(const Section& particles, SceneParams& s) {
 }
 
 void SceneReader::read_contact_laws(const Section& contact, const Section& wall, SceneParams& s) {
-  // One law from its block over the defaults already in `law`; returns the
-  // tangential stiffness when a number is given (nullopt: auto).
+  // One law from its block over the defaults already in `law`; returns
+  // the tangential stiffness and reference speed when numbers are given
+  // (nullopt: auto).
+  struct Autos {
+    std::optional<double> tangential_stiffness, reference_speed;
+  };
   const auto read_law = [this](const Section& sec, ContactLaw& law) {
+    read_choice(sec, "model", normal_model_names, law.model);
     read(sec, "stiffness", law.stiffness, Range::positive);
+    read(sec, "youngs_modulus", law.youngs_modulus, Range::positive);
+    read(sec, "poisson_ratio", law.poisson_ratio, Range::poisson);
     read(sec, "damping", law.damping, Range::non_negative);
     read_choice(sec, "damping_is", damping_is_names, law.damping_is);
     read(sec, "friction", law.friction, Range::non_negative);
     read(sec, "cohesion", law.cohesion, Range::non_negative);
     read(sec, "rolling_friction", law.rolling_friction, Range::non_negative);
-    return read_auto(sec, "tangential_stiffness", Range::non_negative);
+    return Autos{read_auto(sec, "tangential_stiffness", Range::non_negative),
+                 read_auto(sec, "reference_speed", Range::positive)};
   };
-  const std::optional<double> contact_kt = read_law(contact, s.contact);
-  s.contact.tangential_stiffness = contact_kt.value_or(s.contact.stiffness);
+  const Autos contact_autos = read_law(contact, s.contact);
+  s.contact.tangential_stiffness = contact_autos.tangential_stiffness.value_or(s.contact.stiffness);
 
   // The wall starts as a copy of the particle law. Its tangential spring
   // follows what contact *wrote*: a number is inherited as is, auto means
   // "equal to the normal spring", which for the wall is the wall's stiffness.
   s.wall = s.contact;
-  const std::optional<double> wall_kt = read_law(wall, s.wall);
-  if (wall_kt)
-    s.wall.tangential_stiffness = *wall_kt;
-  else if (!contact_kt || wall.find("tangential_stiffness"))
+  const Autos wall_autos = read_law(wall, s.wall);
+  if (wall_autos.tangential_stiffness)
+    s.wall.tangential_stiffness = *wall_autos.tangential_stiffness;
+  else if (!contact_autos.tangential_stiffness || wall.find("tangential_stiffness"))
     s.wall.tangential_stiffness = s.wall.stiffness;
+  reference_speed_given_[0] = contact_autos.reference_speed;
+  reference_speed_given_[1] = wall_autos.reference_speed ? wall_autos.reference_speed : contact_autos.reference_speed;
+
+  // A key the block's law does not read would be silently ignored. The
+  // particle's material (contact's youngs_modulus, poisson_ratio) also
+  // enters a Hertz wall contact.
+  const auto refuse_unused = [&](const Section& sec, const ContactLaw& law, bool material_used_elsewhere) {
+    const bool hertz = law.model == NormalModel::hertz;
+    for (std::string_view key : hertz ? linear_only_keys : hertz_only_keys) {
+      if (!sec.find(key) || (!hertz && material_used_elsewhere)) continue;
+      error(sec.key_node(key), sec.key(key),
+            hertz ? fmt::format("{} is a linear law's; a hertz law's stiffness comes from youngs_modulus and "
+                                "poisson_ratio", key)
+                  : fmt::format("{} is a hertz law's; this law is model: linear (set {}.model: hertz)", key,
+                                sec.path));
+    }
+  };
+  refuse_unused(contact, s.contact, s.wall.model == NormalModel::hertz);
+  refuse_unused(wall, s.wall, false);
+
+  // A restitution is a ratio of speeds in (0, 1].
+  for (const auto* pair : {&contact, &wall}) {
+    const ContactLaw& law = pair == &contact ? s.contact : s.wall;
+    if (law.damping_is != DampingIs::restitution || !clean({pair->key("damping"), pair->key("damping_is")})) continue;
+    if (!(law.damping > 0 && law.damping <= 1))
+      error(pair->node_or_block(pair->find("damping") ? "damping" : "damping_is"), pair->key("damping"),
+            fmt::format("damping_is: restitution needs damping in (0, 1], got {}", num(law.damping)));
+  }
+}
+
+// auto: the fastest impact the scene is likely to see: the gas velocity,
+// a free fall along the pipe, the fastest particle at the start; 1 m/s when
+// nothing moves.
+void SceneReader::resolve_reference_speed(SceneParams& s) {
+  double fastest = std::sqrt(2.0 * std::hypot(s.gravity[0], s.gravity[1]) * s.pipe.length);
+  if (s.gas.enabled) fastest = std::max(fastest, s.gas.velocity);
+  for (const ParticleInit& p : s.particles.list) fastest = std::max(fastest, std::hypot(p.vx, p.vy));
+  if (!(fastest > 0)) fastest = 1.0;
+  s.contact.reference_speed = reference_speed_given_[0].value_or(fastest);
+  s.wall.reference_speed = reference_speed_given_[1].value_or(fastest);
 }
 
 void SceneReader::read_gravity(const Section& root, SceneParams& s) {
@@ -736,6 +784,7 @@ SceneParams SceneReader::read(const YAML::Node& root) {
   read_initial_rows(particles, s);
   resolve_count(particles, s);
   check_initial_placement(particles, s);
+  resolve_reference_speed(s);
   resolve_dt(time, dt, s);
 
   if (errors_.empty()) return s;
@@ -794,16 +843,15 @@ std::vector<ParticleInit> read_last_frame(const std::string& path) {
 
 namespace {
 
-template <class E>
-std::string_view name_of(const Choices<E>& choices, E value) {
-  for (const auto& [text, v] : choices)
-    if (v == value) return text;
-  return "?";
-}
-
-std::string contact_line(std::string_view which, const ContactTimes& t) {
-  return fmt::format("collision time ({}): {} s (omega_0 {} rad/s, damping ratio {}, restitution {})\n", which,
-                     num(t.collision_time), num(t.omega_0), num(t.damping_ratio), num(t.restitution));
+// A linear law's figures hold at every speed; a Hertz law's are for the
+// reference impact speed, which the line states.
+std::string contact_line(std::string_view which, const ContactLaw& law, const ContactTimes& t) {
+  const std::string speed = law.model == NormalModel::linear
+                                ? std::string()
+                                : fmt::format(" at impact speed {} m/s (contact.reference_speed)", num(t.impact_speed));
+  return fmt::format("collision time ({}): {} s{} ({} law; omega_0 {} rad/s, damping ratio {}, restitution {})\n",
+                     which, num(t.collision_time), speed, name_of(normal_model_names, law.model), num(t.omega_0),
+                     num(t.damping_ratio), num(t.restitution));
 }
 
 // Why dt is what it is, for the "chosen dt" line.
@@ -836,8 +884,8 @@ std::string check_report(const std::string& path, const SceneParams& s) {
   line("loading", num(loading_of_count(s, s.particles.count)));
   line("particle diameter", fmt::format("{} m", num(s.particles.diameter)));
   line("particle mass", fmt::format("{} kg", num(particle_mass(s.particles))));
-  out += contact_line("particle-particle", f.pair);
-  out += contact_line("particle-wall", f.wall);
+  out += contact_line("particle-particle", s.contact, f.pair);
+  out += contact_line("particle-wall", s.wall, f.wall);
   line("critical dt", fmt::format("{} s (set by the {})", num(f.critical_dt), f.limiting_mode));
   line("chosen dt", fmt::format("{} s ({})", num(s.time.dt), dt_reason(s, f)));
   line("dt / collision time", num(f.dt_over_collision_time));

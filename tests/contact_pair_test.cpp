@@ -8,44 +8,11 @@
 #include <numbers>
 #include <string>
 
+#include "impacts.hpp"
 #include "test_scenes.hpp"
 
 namespace pneumap::test {
 namespace {
-
-struct Impact {
-  double restitution;
-  double duration;  // s, from first to last step with overlap
-};
-
-// Two particles approach along x at +-v/2, centres on y = D/2. The contact
-// duration is measured from the first to the last step with an overlap,
-// interpolated linearly to where the gap crosses zero.
-Impact head_on(SceneParams s, double v, double phase = 0.0) {
-  const double R = radius(s), yc = 0.5 * s.pipe.diameter, x0 = 0.1;
-  // Start just apart, so the approach takes a few steps; `phase` (0..1)
-  // shifts the moment of touch within a step.
-  const double gap0 = 0.2 * R + phase * v * s.time.dt;
-  set_particles(s, {{x0 - R - gap0 / 2, yc, v / 2, 0, 0}, {x0 + R + gap0 / 2, yc, -v / 2, 0, 0}});
-  Simulation sim(s, s.particles.list);
-  auto gap = [&] {
-    const auto ps = sim.snapshot();
-    return (ps[1].x - ps[0].x) - 2 * R;
-  };
-  double t_start = -1, t_end = -1, g_prev = gap(), t_prev = 0;
-  for (int k = 0; k < 100000 && t_end < 0; ++k) {
-    sim.step();
-    const double g = gap(), t = sim.time();
-    if (t_start < 0 && g < 0) t_start = t_prev + (t - t_prev) * g_prev / (g_prev - g);
-    if (t_start >= 0 && g >= 0) t_end = t_prev + (t - t_prev) * g_prev / (g_prev - g);
-    g_prev = g;
-    t_prev = t;
-  }
-  // Let the dashpot-free flight settle the velocity estimate.
-  for (int k = 0; k < 5; ++k) sim.step();
-  const auto ps = sim.snapshot();
-  return {(ps[1].vx - ps[0].vx) / v, t_end - t_start};
-}
 
 struct Case {
   double zeta;
@@ -116,7 +83,7 @@ INSTANTIATE_TEST_SUITE_P(Damping, HeadOn,
                                   (c.onset ? "_onset" : "");
                          });
 
-// What the contact-onset correction (eq. 13, contact_law.hpp) buys: at a
+// What the contact-onset correction (eq. 13, engine/contact/onset.hpp) buys: at a
 // coarse dt = tc/20 the restitution of a single impact depends on where in
 // a step the touch and the release fall, an error of first order in dt.
 // The correction matches the impulse of the partial steps, leaving a

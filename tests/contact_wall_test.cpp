@@ -7,35 +7,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "impacts.hpp"
 #include "test_scenes.hpp"
 
 namespace pneumap::test {
 namespace {
-
-struct WallImpact {
-  double vx, vy, omega;  // after the impact
-  double duration;       // s, from touch to release
-  long sliding_steps;
-};
-
-// One particle falls onto the wall y = 0 at (vt, -vn) without spin.
-WallImpact wall_impact(SceneParams s, double vt, double vn, double phase = 0.5) {
-  const double R = radius(s);
-  set_particles(s, {{0.1, R + 0.1 * R + phase * vn * s.time.dt, vt, -vn, 0}});
-  Simulation sim(s, s.particles.list);
-  double t_touch = -1, t_release = -1;
-  for (int k = 0; k < 200000 && t_release < 0; ++k) {
-    const double y_before = sim.snapshot()[0].y, t_before = sim.time();
-    sim.step();
-    const double y = sim.snapshot()[0].y, t = sim.time();
-    auto crossing = [&] { return t_before + (t - t_before) * (y_before - R) / (y_before - y); };
-    if (t_touch < 0 && y < R) t_touch = crossing();
-    if (t_touch >= 0 && y >= R) t_release = crossing();
-  }
-  for (int k = 0; k < 3; ++k) sim.step();
-  const auto p = sim.snapshot()[0];
-  return {p.vx, p.vy, p.omega, t_release - t_touch, sim.watch().sliding_contact_steps};
-}
 
 SceneParams wall_scene(double zeta, double friction) {
   SceneParams s = bare_scene(1.0 / 200.0);
@@ -64,7 +40,7 @@ TEST(WallImpact, NormalRestitutionAndDurationAreTheOscillators) {
 
 // Full sliding: the Coulomb force tan(phi) |f_cn| acts all through the
 // impact, and the normal spring's impulse is m (1 + e) vn (the dashpot's
-// integrates to zero, contact_law.hpp), so the tangential velocity drops by
+// integrates to zero, engine/contact/tangential.hpp), so the tangential velocity drops by
 // tan(phi) (1 + e) vn and the spin grows to 5/2 of that over R (I = 2/5 m R^2).
 TEST(WallImpact, FullSlidingLosesCoulombImpulse) {
   const double mu = 0.3, vn = 0.5, vt = 1.0;

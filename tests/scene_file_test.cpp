@@ -10,63 +10,19 @@
 #include <fstream>
 #include <regex>
 #include <string>
-#include <unistd.h>
 
 #include <fmt/format.h>
 
 #include "engine/stability.hpp"
+#include "scene_file_fixture.hpp"
 
 namespace pneumap {
 namespace {
 
 namespace fs = std::filesystem;
+using test::SceneFile;
 
 const std::string data_dir = PNEUMAP_TEST_DATA;
-
-// Each test writes its scenes into a folder of its own.
-class SceneFile : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("pneumap_scene_file_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  SceneParams load(const std::string& yaml) { return load_scene(write("scene.yaml", yaml)); }
-
-  // The errors a scene is refused with (a test failure if it is accepted).
-  std::vector<InputError> errors_of(const std::string& yaml) {
-    try {
-      load(yaml);
-    } catch (const SceneInputError& e) {
-      return e.errors;
-    }
-    ADD_FAILURE() << "the scene was accepted:\n" << yaml;
-    return {};
-  }
-
-  // The one error on `key`; a test failure listing all errors if there is none.
-  InputError error_on(const std::string& yaml, const std::string& key) {
-    const std::vector<InputError> errors = errors_of(yaml);
-    std::string all;
-    for (const InputError& e : errors) {
-      if (e.key == key) return e;
-      all += e.format() + "\n";
-    }
-    ADD_FAILURE() << "no error on " << key << "; errors:\n" << all;
-    return {};
-  }
-
-  fs::path dir_;
-};
 
 constexpr const char* minimal = "pipe:\n  orientation: horizontal\nparticles:\n  count: 100\n";
 
@@ -282,7 +238,7 @@ TEST_F(SceneFile, YamlSyntaxErrorGivesItsLine) {
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_GT(errors[0].line, 3);
   EXPECT_NE(errors[0].message.find("YAML"), std::string::npos);
-  EXPECT_EQ(errors[0].file, (dir_ / "scene.yaml").string());
+  EXPECT_EQ(errors[0].file, (folder_ / "scene.yaml").string());
 
   const std::vector<InputError> tabs = errors_of("pipe:\n  length: 1.0\n\tdiameter: 0.04\n");
   ASSERT_EQ(tabs.size(), 1u);
@@ -299,7 +255,7 @@ TEST_F(SceneFile, EmptyOrNonMappingSceneIsOneError) {
 }
 
 TEST_F(SceneFile, MissingSceneFileNamesIt) {
-  const std::string path = (dir_ / "nowhere.yaml").string();
+  const std::string path = (folder_ / "nowhere.yaml").string();
   try {
     load_scene(path);
     FAIL() << "a missing file was accepted";
@@ -419,7 +375,7 @@ TEST_F(SceneFile, InitFileIsRelativeToTheSceneFile) {
 TEST_F(SceneFile, MissingInitFileNamesIt) {
   const InputError e = error_on("particles:\n  init: file\n  file: nope.csv\n", "particles.file");
   EXPECT_EQ(e.line, 3);
-  EXPECT_EQ(e.file, (dir_ / "scene.yaml").string());
+  EXPECT_EQ(e.file, (folder_ / "scene.yaml").string());
   EXPECT_NE(e.message.find("nope.csv"), std::string::npos);
 }
 

@@ -1,32 +1,27 @@
-#include "contact_kernels.hpp"
+#pragma once
+// The contact loops' bodies, included only by the kernel tables of each law
+// (kernels_<law>.cpp). See kernels.hpp.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <utility>
 
-namespace pneumap {
-namespace {
+#include "engine/contact/kernels.hpp"
+#include "engine/contact/onset.hpp"
+#include "engine/contact/rolling.hpp"
+#include "engine/contact/tangential.hpp"
 
-// Eq. (13): the time from the surfaces' touch to now (approach) or from now
-// to their release (separation), from straight-line motion of the centres,
-// |r + v_ji tau| = 2R. Written in the rationalised form
-// (4R^2 - r^2) / (sqrt((r.v)^2 + v^2 (4R^2 - r^2)) + |r.v|) of the paper's
-// roots, which keeps its precision when the overlap is tiny; the same
-// expression serves both roots.
-inline double time_to_surface(double dx, double dy, double dvx_ji, double dvy_ji, double contact2) {
-  const double rv = dx * dvx_ji + dy * dvy_ji;
-  const double v2 = dvx_ji * dvx_ji + dvy_ji * dvy_ji;
-  const double gap2 = contact2 - (dx * dx + dy * dy);
-  return gap2 / (std::sqrt(rv * rv + v2 * gap2) + std::abs(rv));
-}
+namespace pneumap::contact_loops {
 
-template <bool Tangential, bool Cohesion, bool Rolling, bool Periodic, bool Onset>
+template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic, bool Onset>
 void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch) {
-  const ContactCoefficients& c = ctx.pair;
+  const Law& law = *std::get_if<Law>(&ctx.pair);
+  const SurfaceCoefficients& c = law.surface;
   const double R = ctx.radius, contact = 2.0 * R, contact2 = contact * contact;
   const double dt = ctx.dt, length = ctx.length, half_length = 0.5 * ctx.length;
   const OnsetWeights steady = full_step(dt);
-  const double half_dt_kn_over_m = 0.5 * dt * c.kn / c.m_eff;  // speed gained per unit overlap over dt/2
+  const double half_dt_over_m = 0.5 * dt / c.m_eff;  // speed gained per unit force over dt/2
   double* __restrict fx = p.fx.data();
   double* __restrict fy = p.fy.data();
   double* __restrict tq = p.torque.data();
@@ -65,18 +60,20 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
       const double vn = dvx * nx + dvy * ny;
       // t = z x n; the contact points move with v + omega z x (+-R n).
       const double vt = Tangential ? (-dvx * ny + dvy * nx + R * (wi + w[j])) : 0.0;
+      const ContactState state = law.at(delta);
       OnsetWeights weights = steady;
       if constexpr (Onset) {
         // A separating pair is still pushed apart for the rest of the
         // step: its release is timed with the speed at t, not v_{n-1/2}.
-        const double push = vn < 0 ? half_dt_kn_over_m * delta : 0.0;
+        const double push = vn < 0 ? half_dt_over_m * state.fn_spring : 0.0;
         const double vn_now = vn - push;
         if (delta < std::abs(vn_now) * dt)
-          weights = onset_weights(time_to_surface(dx, dy, push * nx - dvx, push * ny - dvy, contact2), dt);
+          weights = onset_weights<Law::spring_onset_quarters, Law::dashpot_onset_quarters>(
+              time_to_surface(dx, dy, push * nx - dvx, push * ny - dvy, contact2), dt);
       }
       double xi_t = 0.0;
       if constexpr (Tangential) xi_t = hist[k];
-      const ContactForce f = contact_force<Tangential, Cohesion>(c, delta, vn, vt, xi_t, weights);
+      const ContactForce f = contact_force<Tangential, Cohesion>(state, c, vn, vt, xi_t, weights);
       if constexpr (Tangential) {
         hist[k] = xi_t;
         sliding += f.sliding;
@@ -95,8 +92,9 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
         tq[j] += R * f.ft;
       }
       if constexpr (Rolling) {
-        rolli += c.rolling * f.fn_spring;
-        roll[j] += c.rolling * f.fn_spring;
+        const double m = rolling_resistance(c, f.fn_spring);
+        rolli += m;
+        roll[j] += m;
       }
     }
     fx[i] += fxi;
@@ -110,10 +108,12 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
 
 // One wall, flat, with outward normal (nx, ny) from the particle into the
 // wall; `gap` is the distance from the centre to the wall.
-template <bool Tangential, bool Cohesion, bool Rolling, bool Onset>
-[[gnu::always_inline]] inline void wall_contact(const ContactCoefficients& c, double R, double dt, double gap, double nx, double ny,
-                         double vxi, double vyi, double wi, double& xi_t, double& fx, double& fy, double& tq,
-                         double& roll, double& max_overlap, long& sliding) {
+template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Onset>
+[[gnu::always_inline]] inline void wall_contact(const Law& law, double R, double dt, double gap, double nx, double ny,
+                                                double vxi, double vyi, double wi, double& xi_t, double& fx,
+                                                double& fy, double& tq, double& roll, double& max_overlap,
+                                                long& sliding) {
+  const SurfaceCoefficients& c = law.surface;
   const double delta = R - gap;
   if (delta <= 0) {
     if constexpr (Tangential) xi_t = 0.0;
@@ -122,25 +122,27 @@ template <bool Tangential, bool Cohesion, bool Rolling, bool Onset>
   max_overlap = std::max(max_overlap, delta);
   const double vn = vxi * nx + vyi * ny;
   const double vt = Tangential ? (-vxi * ny + vyi * nx + R * wi) : 0.0;
+  const ContactState state = law.at(delta);
   OnsetWeights weights = full_step(dt);
   if constexpr (Onset) {
     // Eq. (13) against a plane: the centre crossed the touching line
     // delta / vn ago, or will cross it back in delta / |vn| (with the
     // speed at t: the spring still pushes, see pair_contacts).
-    const double vn_now = vn < 0 ? vn - 0.5 * dt * c.kn * delta / c.m_eff : vn;
-    if (delta < std::abs(vn_now) * dt) weights = onset_weights(delta / std::abs(vn_now), dt);
+    const double vn_now = vn < 0 ? vn - 0.5 * dt * state.fn_spring / c.m_eff : vn;
+    if (delta < std::abs(vn_now) * dt)
+      weights = onset_weights<Law::spring_onset_quarters, Law::dashpot_onset_quarters>(delta / std::abs(vn_now), dt);
   }
-  const ContactForce f = contact_force<Tangential, Cohesion>(c, delta, vn, vt, xi_t, weights);
+  const ContactForce f = contact_force<Tangential, Cohesion>(state, c, vn, vt, xi_t, weights);
   sliding += f.sliding;
   fx += -f.fn * nx - f.ft * ny;
   fy += -f.fn * ny + f.ft * nx;
   if constexpr (Tangential) tq += R * f.ft;
-  if constexpr (Rolling) roll += c.rolling * f.fn_spring;
+  if constexpr (Rolling) roll += rolling_resistance(c, f.fn_spring);
 }
 
-template <bool Tangential, bool Cohesion, bool Rolling, bool EndWalls, bool Onset>
+template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool EndWalls, bool Onset>
 void wall_contacts(Particles& p, const NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch) {
-  const ContactCoefficients& c = ctx.wall;
+  const Law& law = *std::get_if<Law>(&ctx.wall);
   const double R = ctx.radius, dt = ctx.dt, D = ctx.width, L = ctx.length;
   double max_overlap = watch.max_overlap;
   long sliding = 0;
@@ -150,8 +152,9 @@ void wall_contacts(Particles& p, const NeighbourList& nl, const ContactContext& 
     const double vxi = p.vx[i], vyi = p.vy[i], wi = p.omega[i];
     double fx = 0, fy = 0, tq = 0, roll = 0;
     auto touch = [&](int wall, double gap, double nx, double ny) {
-      wall_contact<Tangential, Cohesion, Rolling, Onset>(c, R, dt, gap, nx, ny, vxi, vyi, wi, p.wall_history[wall][i],
-                                                         fx, fy, tq, roll, max_overlap, sliding);
+      wall_contact<Law, Tangential, Cohesion, Rolling, Onset>(law, R, dt, gap, nx, ny, vxi, vyi, wi,
+                                                              p.wall_history[wall][i], fx, fy, tq, roll,
+                                                              max_overlap, sliding);
     };
     touch(0, yi, 0.0, -1.0);     // y = 0
     touch(1, D - yi, 0.0, 1.0);  // y = D
@@ -172,39 +175,41 @@ void wall_contacts(Particles& p, const NeighbourList& nl, const ContactContext& 
   watch.wall_fy += wall_fy;
 }
 
-template <unsigned Bits>
+// Bits: 1 tangential, 2 cohesion (only with tangential), 4 rolling,
+// 8 periodic (pairs) or end walls (walls), 16 onset.
+template <class Law, unsigned Bits>
 void pair_entry(Particles& p, NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch) {
-  pair_contacts<(Bits & 1u) != 0, (Bits & 2u) != 0, (Bits & 4u) != 0, (Bits & 8u) != 0, (Bits & 16u) != 0>(p, nl, ctx,
-                                                                                                        watch);
+  pair_contacts<Law, (Bits & 1u) != 0, (Bits & 3u) == 3u, (Bits & 4u) != 0, (Bits & 8u) != 0, (Bits & 16u) != 0>(
+      p, nl, ctx, watch);
 }
-template <unsigned Bits>
+template <class Law, unsigned Bits>
 void wall_entry(Particles& p, const NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch) {
-  wall_contacts<(Bits & 1u) != 0, (Bits & 2u) != 0, (Bits & 4u) != 0, (Bits & 8u) != 0, (Bits & 16u) != 0>(p, nl, ctx,
-                                                                                                        watch);
+  wall_contacts<Law, (Bits & 1u) != 0, (Bits & 3u) == 3u, (Bits & 4u) != 0, (Bits & 8u) != 0, (Bits & 16u) != 0>(
+      p, nl, ctx, watch);
 }
-template <unsigned... B>
+template <class Law, unsigned... B>
 constexpr std::array<PairKernel, sizeof...(B)> pair_table(std::integer_sequence<unsigned, B...>) {
-  return {&pair_entry<B>...};
+  return {&pair_entry<Law, B>...};
 }
-template <unsigned... B>
+template <class Law, unsigned... B>
 constexpr std::array<WallKernel, sizeof...(B)> wall_table(std::integer_sequence<unsigned, B...>) {
-  return {&wall_entry<B>...};
+  return {&wall_entry<Law, B>...};
 }
 
-unsigned bits(bool a, bool b, bool c, bool d, bool e) {
-  return (a ? 1u : 0u) | (b ? 2u : 0u) | (c ? 4u : 0u) | (d ? 8u : 0u) | (e ? 16u : 0u);
+}  // namespace pneumap::contact_loops
+
+namespace pneumap {
+
+// One law's tables; kernels_<law>.cpp instantiates them.
+template <class Law>
+PairKernel pair_kernel_of(unsigned bits) {
+  static constexpr auto table = contact_loops::pair_table<Law>(std::make_integer_sequence<unsigned, 32>{});
+  return table[bits];
 }
-
-}  // namespace
-
-PairKernel select_pair_kernel(bool tangential, bool cohesion, bool rolling, bool periodic, bool onset) {
-  static constexpr auto table = pair_table(std::make_integer_sequence<unsigned, 32>{});
-  return table[bits(tangential, cohesion && tangential, rolling, periodic, onset)];
-}
-
-WallKernel select_wall_kernel(bool tangential, bool cohesion, bool rolling, bool end_walls, bool onset) {
-  static constexpr auto table = wall_table(std::make_integer_sequence<unsigned, 32>{});
-  return table[bits(tangential, cohesion && tangential, rolling, end_walls, onset)];
+template <class Law>
+WallKernel wall_kernel_of(unsigned bits) {
+  static constexpr auto table = contact_loops::wall_table<Law>(std::make_integer_sequence<unsigned, 32>{});
+  return table[bits];
 }
 
 }  // namespace pneumap

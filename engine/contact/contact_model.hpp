@@ -1,0 +1,35 @@
+#pragma once
+// A scene's contact laws, resolved once when the run is built.
+//
+// The normal laws are small types with one interface (linear_spring.hpp,
+// hertz_mindlin.hpp): resolve(law, partners), at(delta) -> ContactState,
+// normal_stiffness, elastic_energy, peak_overlap, impact(speed), and their
+// contact-onset exponents. The kernels are templates over the law
+// (kernels.hpp), so the choice costs nothing per pair; a ContactModel holds
+// whichever law the scene chose, for the code that runs once (selection,
+// figures, energies).
+//
+// A new normal law: its header here, an alternative below, its line in
+// select_law, its kernel table (kernels_<law>.cpp), its names in
+// engine/params.hpp and its keys in the scene reader.
+
+#include <string_view>
+#include <variant>
+
+#include "engine/contact/hertz_mindlin.hpp"
+#include "engine/contact/linear_spring.hpp"
+#include "engine/params.hpp"
+
+namespace pneumap {
+
+using ContactModel = std::variant<LinearSpringDashpot, HertzMindlin<true>, HertzMindlin<false>>;
+
+// Particle-particle and particle-wall laws of a scene.
+ContactModel pair_contact_model(const SceneParams& s);
+ContactModel wall_contact_model(const SceneParams& s);
+
+const SurfaceCoefficients& surface_of(const ContactModel& m);
+NormalModel normal_model_of(const ContactModel& m);
+double elastic_energy(const ContactModel& m, double delta, double xi);
+
+}  // namespace pneumap

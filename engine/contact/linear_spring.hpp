@@ -1,0 +1,70 @@
+#pragma once
+// The paper's contact law, eqs. (3)-(6): linear normal and tangential
+// springs with constant dashpots (Cundall & Strack 1979).
+//
+//   f_cn = -kappa_n delta_n n          (3)     f_ct = -kappa_t delta_t t   (4)
+//   f_dn = -eta_n (v_r . n) n          (5)     f_dt = -eta_t v_t          (6)
+//
+// A head-on impact is a damped linear oscillator: it lasts pi/omega_d,
+// omega_d = omega_0 sqrt(1 - zeta^2), omega_0 = sqrt(kappa_n / m_eff), and
+// returns e = exp(-pi zeta / sqrt(1 - zeta^2)), whatever the speed.
+// Contact onset (eq. 13): the spring grows as s^1 with the time s in
+// contact, the dashpot as s^0 (engine/contact/onset.hpp).
+
+#include <cmath>
+#include <numbers>
+
+#include "engine/contact/contact_state.hpp"
+#include "engine/contact/damping.hpp"
+#include "engine/contact/impact.hpp"
+#include "engine/contact/partners.hpp"
+
+namespace pneumap {
+
+struct LinearSpringDashpot {
+  static constexpr NormalModel model = NormalModel::linear;
+  static constexpr int spring_onset_quarters = 4;   // F ~ s^1
+  static constexpr int dashpot_onset_quarters = 0;  // eta constant
+
+  double kn = 0, kt = 0;        // N/m
+  double eta_n = 0, eta_t = 0;  // N s/m
+  SurfaceCoefficients surface;
+
+  static LinearSpringDashpot resolve(const ContactLaw& law, const ContactPartners& p) {
+    LinearSpringDashpot c;
+    c.kn = law.stiffness;
+    c.kt = law.tangential_stiffness;
+    const auto eta = [&](double kappa) {
+      switch (law.damping_is) {
+        case DampingIs::coefficient: return law.damping;
+        case DampingIs::restitution: return linear_damping_ratio(law.damping) * 2.0 * std::sqrt(p.m_eff * kappa);
+        case DampingIs::tsuji: return law.damping * std::sqrt(p.particle_mass * kappa);
+        case DampingIs::ratio: break;
+      }
+      return law.damping * 2.0 * std::sqrt(p.m_eff * kappa);
+    };
+    c.eta_n = eta(c.kn);
+    c.eta_t = eta(c.kt);
+    c.surface = {law.friction, law.cohesion, law.rolling_friction, p.m_eff};
+    return c;
+  }
+
+  [[gnu::always_inline]] ContactState at(double delta) const { return {kn * delta, kt, eta_n, eta_t}; }
+  double normal_stiffness(double) const { return kn; }
+  double elastic_energy(double delta, double xi) const { return 0.5 * kn * delta * delta + 0.5 * kt * xi * xi; }
+  // The deepest overlap of an undamped impact at this approach speed.
+  double peak_overlap(double speed) const { return speed * std::sqrt(surface.m_eff / kn); }
+
+  ImpactFigures impact(double speed) const {
+    const double omega_0 = std::sqrt(kn / surface.m_eff);
+    const double zeta = eta_n / (2.0 * std::sqrt(surface.m_eff * kn));
+    ImpactFigures f;
+    f.restitution = linear_restitution(zeta);
+    f.duration = zeta < 1.0 ? std::numbers::pi / (omega_0 * std::sqrt(1.0 - zeta * zeta))
+                            : std::numbers::pi / omega_0;  // overdamped: no rebound
+    f.peak_overlap = peak_overlap(speed);
+    return f;
+  }
+};
+
+}  // namespace pneumap
