@@ -25,7 +25,8 @@ namespace {
 // resistance; only then is its drift a figure of merit.
 bool conservative(const SceneParams& s) {
   auto lossless = [](const ContactLaw& c) {
-    return c.damping == 0 && c.friction == 0 && c.cohesion == 0 && c.rolling_friction == 0;
+    const bool elastic = c.damping_is == DampingIs::restitution ? c.damping == 1 : c.damping == 0;
+    return elastic && c.friction == 0 && c.cohesion == 0 && c.rolling_friction == 0;
   };
   return lossless(s.contact) && lossless(s.wall) && !s.gas.enabled;
 }

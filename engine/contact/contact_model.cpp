@@ -3,14 +3,13 @@
 namespace pneumap {
 namespace {
 
+// The first alternative of ContactModel that describes the block.
+template <std::size_t K = 0>
 ContactModel select_law(const ContactLaw& law, const ContactPartners& p) {
-  switch (law.model) {
-    case NormalModel::hertz:
-      if (law.damping_is == DampingIs::coefficient) return HertzMindlin<false>::resolve(law, p);
-      return HertzMindlin<true>::resolve(law, p);
-    case NormalModel::linear: break;
-  }
-  return LinearSpringDashpot::resolve(law, p);
+  using Law = std::variant_alternative_t<K, ContactModel>;
+  if constexpr (K + 1 < std::variant_size_v<ContactModel>)
+    if (!Law::describes(law)) return select_law<K + 1>(law, p);
+  return Law::resolve(law, p);
 }
 
 }  // namespace

@@ -9,9 +9,11 @@
 // whichever law the scene chose, for the code that runs once (selection,
 // figures, energies).
 //
-// A new normal law: its header here, an alternative below, its line in
-// select_law, its kernel table (kernels_<law>.cpp), its names in
-// engine/params.hpp and its keys in the scene reader.
+// A new normal law: its header here (with describes(), which picks it from
+// the scene's block), an alternative below, its kernel tables
+// (kernels_<law>.cpp), its model name (engine/params.hpp, engine/names.hpp)
+// and its keys in the scene reader; stability, energies and the onset
+// correction follow from its interface.
 
 #include <string_view>
 #include <variant>

@@ -46,6 +46,11 @@ struct HertzMindlin {
   double e_star = 0, r_star = 0;  // Pa, m: for the figures
   SurfaceCoefficients surface;
 
+  // Whether this type is the law a scene's block asks for.
+  static bool describes(const ContactLaw& law) {
+    return law.model == NormalModel::hertz && (law.damping_is != DampingIs::coefficient) == LocalDamping;
+  }
+
   static HertzMindlin resolve(const ContactLaw& law, const ContactPartners& p) {
     const auto compliance = [](const ContactLaw& m) { return (1.0 - m.poisson_ratio * m.poisson_ratio) / m.youngs_modulus; };
     const auto shear_compliance = [](const ContactLaw& m) {

@@ -30,6 +30,9 @@ struct LinearSpringDashpot {
   double eta_n = 0, eta_t = 0;  // N s/m
   SurfaceCoefficients surface;
 
+  // Whether this type is the law a scene's block asks for.
+  static bool describes(const ContactLaw& law) { return law.model == NormalModel::linear; }
+
   static LinearSpringDashpot resolve(const ContactLaw& law, const ContactPartners& p) {
     LinearSpringDashpot c;
     c.kn = law.stiffness;
