@@ -1,7 +1,7 @@
 # Lim & Wang (2004), horizontal pneumatic conveying (their Fig. 2): the
 # paper's pipe and Table 1, 0.5 s of settling then gas; 10 and 30 m/s x
 # loadings 0.08-0.32. The expected labels are the paper's
-# (../shared/reference/paper-regimes.csv). Loadings are by the paper's
+# (docs/reference/paper-regimes.csv). Loadings are by the paper's
 # definition: 0.16 is 1013 particles (the paper rounds 1000 to 0.16).
 study: paper-horizontal
 scene:

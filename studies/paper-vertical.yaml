@@ -1,7 +1,7 @@
 # Lim & Wang (2004), vertical pneumatic conveying (their Fig. 1): the
 # paper's pipe and Table 1, 0.5 s of settling then gas; 14 and 24 m/s x
 # loadings 0.08-0.32. The expected labels are the paper's
-# (../shared/reference/paper-regimes.csv; it reports no label for 14 m/s
+# (docs/reference/paper-regimes.csv; it reports no label for 14 m/s
 # at 0.16).
 study: paper-vertical
 scene:

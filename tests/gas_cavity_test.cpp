@@ -2,7 +2,7 @@
 // mu = 0.01) through the public API, marched by implicit steps to steady
 // state, against Ghia, Ghia & Shin (1982), Tables I and II: u along the
 // vertical centre line x = 0.5 and v along the horizontal one y = 0.5
-// (shared/reference/ghia-1982-re100.csv), at every tabulated point inside
+// (docs/reference/ghia-1982-re100.csv), at every tabulated point inside
 // the cavity, the solver's field read with velocity_at.
 //
 // Measured (largest |error| over both lines, in U; 128 x 128 is a 1-minute
@@ -35,7 +35,7 @@
 namespace pneumap::test {
 namespace {
 
-const char* const kGhiaFile = PNEUMAP_SOURCE_DIR "/../shared/reference/ghia-1982-re100.csv";
+const char* const kGhiaFile = PNEUMAP_SOURCE_DIR "/docs/reference/ghia-1982-re100.csv";
 
 struct GhiaPoint {
   bool u_line;   // u at x = 0.5 (coord is y), or v at y = 0.5 (coord is x)
@@ -119,7 +119,9 @@ class GasCavity : public ::testing::Test {
                 error_[32], error_[64]);
   }
   void SetUp() override {
-    if (ghia_.empty()) GTEST_SKIP() << "Ghia data not found at " << kGhiaFile << " (shared/ beside the repository)";
+    // The reference table is part of the repository: without it the
+    // solver is unchecked, which is a failure, not a skip.
+    if (ghia_.empty()) FAIL() << "Ghia data not found or empty at " << kGhiaFile;
   }
   static std::vector<GhiaPoint> ghia_;
   static std::map<int, double> error_;

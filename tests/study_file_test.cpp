@@ -168,7 +168,7 @@ namespace pneumap {
 namespace {
 
 // The studies shipped in studies/ load and validate, and the paper's carry
-// the paper's expected labels (../shared/reference/paper-regimes.csv).
+// the paper's expected labels (docs/reference/paper-regimes.csv).
 TEST(ShippedStudies, LoadWithThePapersExpectations) {
   const Study quick = load_study(PNEUMAP_SOURCE_DIR "/studies/quick.yaml");
   EXPECT_EQ(quick.cases.size(), 4u);
@@ -188,8 +188,9 @@ TEST(ShippedStudies, LoadWithThePapersExpectations) {
 
   // Every row of the paper's table is an expect row of its study, with its
   // regime and source, and there are no others.
-  std::ifstream csv(PNEUMAP_SOURCE_DIR "/../shared/reference/paper-regimes.csv");
-  ASSERT_TRUE(csv) << "../shared/reference/paper-regimes.csv";
+  const char* const regimes_file = PNEUMAP_SOURCE_DIR "/docs/reference/paper-regimes.csv";
+  std::ifstream csv(regimes_file);
+  ASSERT_TRUE(csv) << "cannot read " << regimes_file;
   std::string line;
   std::getline(csv, line);  // orientation,gas_velocity,loading,particles,regime,source
   int rows = 0;
