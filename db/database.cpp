@@ -10,7 +10,7 @@ namespace pneumap {
 namespace {
 
 // Schema, one entry per version: migration k takes a database from
-// version k to k + 1. Version 1 is spec/interface.md's tables, plus the
+// version k to k + 1. Version 1 is the tables of docs/cli.md, plus the
 // run's message, the labels' classifier version, a table of time series
 // and indices; version 2 adds the run's folder and its last frame.
 const char* const migrations[] = {

@@ -1,5 +1,5 @@
 #pragma once
-// The result database (SQLite): the schema of spec/interface.md plus a
+// The result database (SQLite): the schema of docs/cli.md plus a
 // schema version with migrations, indices and a message column; WAL mode,
 // a busy timeout and foreign keys on every connection. Every SQL statement
 // of the project lives in db/.

@@ -1,5 +1,5 @@
 #pragma once
-// The validated parameters of one scene (spec/scene.md), in SI units.
+// The validated parameters of one scene (docs/scene.md), in SI units.
 //
 // This is plain data: the engine reads it and never sees YAML or files.
 // study/scene_file.cpp fills it from a scene file and resolves every `auto`

@@ -1,5 +1,5 @@
 #pragma once
-// Recorded frames: frames.csv (spec/interface.md) and ParaView files (one
+// Recorded frames: frames.csv (docs/cli.md) and ParaView files (one
 // XML PolyData .vtp per frame and a .pvd collection with their times).
 
 #include <cstdio>

@@ -1,5 +1,5 @@
 #pragma once
-// Reading frames.csv (spec/interface.md): header t,id,x,y,vx,vy,omega (extra
+// Reading frames.csv (docs/cli.md): header t,id,x,y,vx,vy,omega (extra
 // columns allowed), one row per particle per frame, frames in time order.
 // Problems are collected as InputErrors naming the file and line.
 

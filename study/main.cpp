@@ -1,5 +1,5 @@
 // pneumap: flow regimes of pneumatic conveying with an embedded CFD-DEM
-// engine. The command line of spec/interface.md.
+// engine. The command line of docs/cli.md.
 //
 // Sample runs:
 //   pneumap check studies/settle-vertical.yaml
@@ -124,7 +124,7 @@ int main(int argc, char** argv) {
   std::string scene_path, out_dir;
   bool quiet = false;
   CLI::App* sim = app.add_subcommand("sim", "run one scene");
-  sim->add_option("scene", scene_path, "scene file (spec/scene.md)")->required();
+  sim->add_option("scene", scene_path, "scene file (docs/scene.md)")->required();
   sim->add_option("--out", out_dir, "output folder for summary.json, frames.csv, ParaView files")->required();
   sim->add_flag("--quiet", quiet, "no progress display");
   std::optional<double> sim_classify_from;
@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
   std::string db_path, sql, format = "csv", study_path;
   int jobs = 0;
   CLI::App* run = app.add_subcommand("run", "run a study's sweep into the result database; resumes");
-  run->add_option("study", study_path, "study file (spec/interface.md)")->required();
+  run->add_option("study", study_path, "study file (docs/study.md)")->required();
   run->add_option("--db", db_path, "database (default results/<study>.sqlite)");
   run->add_option("-j,--jobs", jobs, "parallel cases (default: the core count)")->check(CLI::NonNegativeNumber);
   run->add_flag("--quiet", quiet, "no progress and no per-case lines");
@@ -146,7 +146,7 @@ int main(int argc, char** argv) {
   std::optional<double> classify_from;
   bool json = false;
   CLI::App* classify = app.add_subcommand("classify", "label recorded frames with a flow regime");
-  classify->add_option("frames", frames_path, "frames.csv (spec/interface.md)")->required();
+  classify->add_option("frames", frames_path, "frames.csv (docs/cli.md)")->required();
   classify->add_option("--scene", scene_path, "the scene the frames were recorded in (its pipe)")->required();
   classify->add_option("--from", classify_from, "classify frames at t >= T0 s (default: the scene's gas.start)")
       ->check(CLI::NonNegativeNumber);

@@ -1,5 +1,5 @@
-// The command line as outside users and scripts meet it (spec/interface.md,
-// spec/scene.md): the real `pneumap` binary is run in a fresh folder per
+// The command line as outside users and scripts meet it (docs/cli.md,
+// docs/scene.md): the real `pneumap` binary is run in a fresh folder per
 // test, with stdout, stderr and the exit code captured separately.
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // Scene files: defaults, `auto` resolution, and that every kind of bad input
-// is refused with the file, the line and the dotted key (spec/scene.md).
+// is refused with the file, the line and the dotted key (docs/scene.md).
 
 #include "study/scene_file.hpp"
 
