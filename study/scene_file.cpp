@@ -184,6 +184,12 @@ const KeyList gas_keys = {"density", "viscosity", "velocity", "start", "cell", "
 const KeyList time_keys = {"duration", "dt", "fluid_dt", "integrator", "contact_onset"};
 const KeyList output_keys = {"every", "frames", "gas", "vtk"};
 
+// The blocks of the root and the keys each may hold, for scene_file_keys():
+// the tables above, so a key added to one is listed without more work.
+const std::vector<std::pair<std::string_view, const KeyList*>> block_keys = {
+    {"pipe", &pipe_keys}, {"particles", &particle_keys}, {"contact", &contact_keys}, {"wall", &contact_keys},
+    {"gas", &gas_keys},   {"time", &time_keys},          {"output", &output_keys}};
+
 template <class E>
 std::string choice_list(const Choices<E>& choices) {
   std::vector<std::string_view> names;
@@ -768,6 +774,20 @@ SceneParams load_scene(const std::string& path) {
   std::stringstream text;
   text << in.rdbuf();
   return scene_from_yaml(parse_yaml(path, text.str()), path, fs::path(path).parent_path().string());
+}
+
+std::vector<std::string> scene_file_keys() {
+  std::vector<std::string> keys;
+  for (std::string_view root : root_keys) {
+    const auto block = std::find_if(block_keys.begin(), block_keys.end(),
+                                    [root](const auto& b) { return b.first == root; });
+    if (block == block_keys.end()) {
+      keys.emplace_back(root);
+      continue;
+    }
+    for (std::string_view k : *block->second) keys.push_back(fmt::format("{}.{}", root, k));
+  }
+  return keys;
 }
 
 YAML::Node parse_yaml(const std::string& file, const std::string& text) {

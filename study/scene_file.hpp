@@ -1,5 +1,5 @@
 #pragma once
-// Scene files (spec/scene.md) -> validated SceneParams.
+// Scene files (docs/scene.md) -> validated SceneParams.
 //
 // Every key is checked (unknown keys, types, ranges, cross-checks such as a
 // cell size that must divide the pipe or a dt above the stability limit) and
@@ -26,7 +26,7 @@ struct InputError {
   std::string format() const;
 };
 
-// Bad input: `pneumap` turns it into exit code 2 (spec/interface.md).
+// Bad input: `pneumap` turns it into exit code 2 (docs/cli.md).
 struct SceneInputError : std::exception {
   explicit SceneInputError(std::vector<InputError> errors);
   std::vector<InputError> errors;
@@ -47,12 +47,18 @@ SceneParams load_scene(const std::string& path);
 SceneParams scene_from_yaml(const YAML::Node& root, const std::string& file,
                             const std::string& base_dir);
 
+// Every key a scene file may hold, dotted ("pipe.length", "wall.friction"),
+// in the parser's own order: the leaves of each block, and the root keys
+// that are not blocks ("name", "gravity"). tests/docs_keys_test.cpp holds
+// docs/scene.md to this list.
+std::vector<std::string> scene_file_keys();
+
 // Parses YAML text from `file` (for messages): a syntax error is a
 // SceneInputError at its line. Scene and study files both read this way.
 YAML::Node parse_yaml(const std::string& file, const std::string& text);
 
 // The last frame of a frames.csv (header t,id,x,y,vx,vy,omega, see
-// spec/interface.md) as particles sorted by id. Extra columns are allowed.
+// docs/cli.md) as particles sorted by id. Extra columns are allowed.
 // Throws SceneInputError naming the file and line of each bad row.
 std::vector<ParticleInit> read_last_frame(const std::string& path);
 

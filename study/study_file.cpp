@@ -19,6 +19,10 @@ namespace fs = std::filesystem;
 int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
 
 const std::set<std::string> study_keys = {"study", "scene", "sweep", "seeds", "classify", "expect"};
+// The keys of `classify`, and those of an `expect` row besides the swept
+// paths (and `seed` when the study has seeds).
+const std::set<std::string> classify_keys = {"from"};
+const std::set<std::string> expect_row_keys = {"regime", "source"};
 const std::set<std::string> regime_names = {"dispersed", "plug",  "homogeneous", "stratified",
                                             "dunes",     "slug",  "unclassified"};
 
@@ -149,7 +153,7 @@ void StudyReader::read_classify(const YAML::Node& classify) {
   }
   for (const auto& kv : classify) {
     const std::string k = kv.first.Scalar();
-    if (k != "from") {
+    if (!classify_keys.count(k)) {
       error(kv.first, "classify." + k, "unknown key");
       continue;
     }
@@ -330,5 +334,18 @@ std::string case_key(const std::vector<std::pair<std::string, std::string>>& val
 }
 
 Study load_study(const std::string& path) { return StudyReader(path).read(); }
+
+std::vector<std::string> study_file_keys() {
+  std::vector<std::string> keys;
+  for (const std::string& k : study_keys) {
+    const std::set<std::string>* sub = k == "classify" ? &classify_keys : k == "expect" ? &expect_row_keys : nullptr;
+    if (!sub) {
+      keys.push_back(k);
+      continue;
+    }
+    for (const std::string& s : *sub) keys.push_back(k + "." + s);
+  }
+  return keys;
+}
 
 }  // namespace pneumap

@@ -1,5 +1,5 @@
 #pragma once
-// Study files (spec/interface.md): a base scene, the swept scene paths and
+// Study files (docs/study.md): a base scene, the swept scene paths and
 // their values, seeds, the classification window and expected labels ->
 // the study's cases, each a validated scene.
 //
@@ -67,6 +67,12 @@ struct Study {
 
 // Reads, expands and validates a study file. Throws SceneInputError.
 Study load_study(const std::string& path);
+
+// Every fixed key of a study file, dotted: the root keys, `classify.from`,
+// and `expect.regime`, `expect.source` (the keys of an expect row besides
+// the swept paths it names). tests/docs_keys_test.cpp holds docs/study.md
+// to this list.
+std::vector<std::string> study_file_keys();
 
 // The canonical text of a swept value in case keys: numbers in their
 // shortest round-trip form (10, 0.08, 1e-05), anything else as written.
