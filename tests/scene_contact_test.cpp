@@ -52,7 +52,8 @@ TEST_F(SceneFile, ContactModelKeysAreRefusedWhereTheyWouldBeIgnored) {
       {"wall:\n  damping: 1.5\n  damping_is: restitution\n", "wall.damping", 6},
       {"contact:\n  model: hertz\n  poisson_ratio: 0.5\n", "contact.poisson_ratio", 7},
       {"contact:\n  model: hertz\n  youngs_modulus: -1\n", "contact.youngs_modulus", 7},
-      {"contact:\n  reference_speed: 0\n", "contact.reference_speed", 6},
+      {"contact:\n  model: hertz\n  reference_speed: 0\n", "contact.reference_speed", 7},
+      {"contact:\n  reference_speed: 3\n", "contact.reference_speed", 6},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.yaml);
