@@ -36,7 +36,8 @@ add_subdirectory(classifiers)
 add_subdirectory(reports)
 add_subdirectory(study)
 
-add_executable(pneumap study/main.cpp)
+file(GLOB PNEUMAP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/study/cli/*.cpp)
+add_executable(pneumap ${PNEUMAP_CLI_SOURCES})
 target_link_libraries(pneumap PRIVATE pneumap_study pneumap_reports CLI11::CLI11)
 set_target_properties(pneumap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

@@ -19,11 +19,13 @@ struct Frame {
   std::vector<ParticleRecord> particles;
 };
 
+// Filled from the scene (study/run/classify_frames.cpp, pipe_geometry): it
+// has no defaults of its own, the pipe's defaults live in engine/params.hpp.
 struct PipeGeometry {
   bool horizontal = true;         // gravity -y (horizontal) or -x (vertical)
-  double length = 1.0;            // m
-  double diameter = 0.04;         // m, walls at y = 0 and y = diameter
-  double particle_diameter = 2.8e-3;  // m
+  double length = 0;              // m
+  double diameter = 0;            // m, walls at y = 0 and y = diameter
+  double particle_diameter = 0;   // m
   bool periodic = true;           // x = length meets x = 0 (conveying); false: end walls
 };
 

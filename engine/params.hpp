@@ -2,7 +2,7 @@
 // The validated parameters of one scene (docs/scene.md), in SI units.
 //
 // This is plain data: the engine reads it and never sees YAML or files.
-// study/scene_file.cpp fills it from a scene file and resolves every `auto`
+// study/input/scene_file.cpp fills it from a scene file and resolves every `auto`
 // before the engine is built, so nothing here is ever "auto".
 
 #include <cstdint>

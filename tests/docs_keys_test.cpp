@@ -26,8 +26,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "study/scene_file.hpp"
-#include "study/study_file.hpp"
+#include "study/input/scene_file.hpp"
+#include "study/input/study_file.hpp"
 
 namespace pneumap {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "study/scene_file.hpp"
+#include "study/input/scene_file.hpp"
 #include "temp_folder.hpp"
 
 namespace pneumap::test {

@@ -1,7 +1,7 @@
 // Scene files: defaults, `auto` resolution, and that every kind of bad input
 // is refused with the file, the line and the dotted key (docs/scene.md).
 
-#include "study/scene_file.hpp"
+#include "study/input/scene_file.hpp"
 
 #include <gtest/gtest.h>
 

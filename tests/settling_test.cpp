@@ -10,7 +10,7 @@
 #include <numbers>
 
 #include "engine/initial.hpp"
-#include "study/scene_file.hpp"
+#include "study/input/scene_file.hpp"
 #include "test_scenes.hpp"
 
 namespace pneumap::test {

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <set>
 
-#include "study/study_file.hpp"
+#include "study/input/study_file.hpp"
 #include "temp_folder.hpp"
 
 namespace pneumap {

@@ -1,4 +1,4 @@
-#include "study/frames_file.hpp"
+#include "study/output/frames_file.hpp"
 
 #include <algorithm>
 #include <charconv>

@@ -1,4 +1,4 @@
-#include "progress.hpp"
+#include "study/run/progress.hpp"
 
 #include <cstdio>
 #include <fmt/format.h>

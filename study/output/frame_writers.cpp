@@ -1,4 +1,4 @@
-#include "frame_writers.hpp"
+#include "study/output/frame_writers.hpp"
 
 #include <filesystem>
 #include <fmt/format.h>

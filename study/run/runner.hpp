@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "study/study_file.hpp"
+#include "study/input/study_file.hpp"
 
 namespace pneumap {
 

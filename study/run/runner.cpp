@@ -1,4 +1,4 @@
-#include "study/runner.hpp"
+#include "study/run/runner.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -17,8 +17,8 @@
 #include "db/database.hpp"
 #include "engine/initial.hpp"
 #include "pneumap/version.hpp"
-#include "study/classify_frames.hpp"
-#include "study/sim_run.hpp"
+#include "study/run/classify_frames.hpp"
+#include "study/run/sim_run.hpp"
 
 namespace pneumap {
 namespace {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "engine/params.hpp"
-#include "study/scene_file.hpp"
+#include "study/input/scene_file.hpp"
 
 namespace pneumap {
 

@@ -30,7 +30,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "engine/params.hpp"
-#include "study/scene_file.hpp"
+#include "study/input/scene_file.hpp"
 
 namespace pneumap {
 

@@ -1,4 +1,4 @@
-#include "sim_run.hpp"
+#include "study/run/sim_run.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -12,11 +12,11 @@
 
 #include "engine/simulation.hpp"
 #include "engine/stability.hpp"
-#include "frame_writers.hpp"
-#include "json_writer.hpp"
+#include "study/output/frame_writers.hpp"
+#include "study/output/json_writer.hpp"
 #include "pneumap/version.hpp"
-#include "progress.hpp"
-#include "study/classify_frames.hpp"
+#include "study/run/progress.hpp"
+#include "study/run/classify_frames.hpp"
 
 namespace pneumap {
 namespace {

@@ -1,4 +1,4 @@
-#include "json_writer.hpp"
+#include "study/output/json_writer.hpp"
 
 #include <cmath>
 #include <fmt/format.h>

@@ -1,4 +1,4 @@
-#include "study/study_file.hpp"
+#include "study/input/study_file.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+
+#include "classifiers/regime_names.hpp"
 
 namespace pneumap {
 namespace {
@@ -23,8 +25,6 @@ const std::set<std::string> study_keys = {"study", "scene", "sweep", "seeds", "c
 // paths (and `seed` when the study has seeds).
 const std::set<std::string> classify_keys = {"from"};
 const std::set<std::string> expect_row_keys = {"regime", "source"};
-const std::set<std::string> regime_names = {"dispersed", "plug",  "homogeneous", "stratified",
-                                            "dunes",     "slug",  "unclassified"};
 
 std::vector<std::string> split_path(const std::string& path) {
   std::vector<std::string> parts;
@@ -184,7 +184,7 @@ void StudyReader::read_expect(const YAML::Node& expect) {
       const std::string k = kv.first.Scalar();
       if (k == "regime") {
         label.regime = kv.second.IsScalar() ? kv.second.Scalar() : "";
-        if (!regime_names.count(label.regime))
+        if (!is_regime_name(label.regime))
           error(kv.second, "expect.regime", fmt::format("unknown regime '{}'", label.regime));
       } else if (k == "source") {
         if (kv.second.IsScalar()) label.source = kv.second.Scalar();

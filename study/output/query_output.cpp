@@ -1,8 +1,8 @@
-#include "study/query_output.hpp"
+#include "study/output/query_output.hpp"
 
 #include <algorithm>
 
-#include "study/json_writer.hpp"
+#include "study/output/json_writer.hpp"
 
 namespace pneumap {
 namespace {

@@ -1,4 +1,4 @@
-#include "study/scene_file.hpp"
+#include "study/input/scene_file.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -19,7 +19,7 @@
 #include "engine/initial.hpp"
 #include "engine/names.hpp"
 #include "engine/stability.hpp"
-#include "study/frames_file.hpp"
+#include "study/output/frames_file.hpp"
 
 namespace pneumap {
 

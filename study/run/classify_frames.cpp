@@ -1,12 +1,12 @@
-#include "study/classify_frames.hpp"
+#include "study/run/classify_frames.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
 #include <stdexcept>
 
-#include "study/frames_file.hpp"
-#include "study/json_writer.hpp"
-#include "study/scene_file.hpp"
+#include "study/output/frames_file.hpp"
+#include "study/output/json_writer.hpp"
+#include "study/input/scene_file.hpp"
 
 namespace pneumap {
 

@@ -1,0 +1,29 @@
+// pneumap report --db FILE --out DIR [--study NAME]: phase diagrams,
+// snapshots, time series and index.html from a result database.
+
+#include <cstdio>
+#include <memory>
+
+#include "reports/report.hpp"
+#include "study/cli/commands.hpp"
+
+namespace pneumap::cli {
+
+void add_report(CLI::App& app, Action& action) {
+  auto opt = std::make_shared<ReportOptions>();
+  CLI::App* report =
+      app.add_subcommand("report", "phase diagrams, snapshots, time series and index.html from a database");
+  report->add_option("--db", opt->db_path, "the result database")->required();
+  report->add_option("--out", opt->out_dir, "output folder (index.html and a folder per study)")->required();
+  report->add_option("--study", opt->study, "only this study (default: every study in the database)");
+  report->callback([opt, &action] {
+    action = [opt] {
+      const ReportSummary r = write_report(*opt);
+      std::fprintf(stderr, "report: %d studies, %d runs, %d figures; %s\n", r.studies, r.runs, r.figures,
+                   r.index.c_str());
+      return exit_done;
+    };
+  });
+}
+
+}  // namespace pneumap::cli
