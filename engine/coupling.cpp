@@ -3,60 +3,29 @@
 #include <algorithm>
 #include <cmath>
 
-#include "drag.hpp"
-
 namespace pneumap {
 
 Coupling::Coupling(const GasGrid& grid, const CouplingParams& params)
     : grid_(grid), params_(params),
       solid_volume_(static_cast<std::size_t>(grid.nx) * grid.ny, 0.0),
-      porosity_(static_cast<std::size_t>(grid.nx) * grid.ny, 1.0) {}
+      porosity_(static_cast<std::size_t>(grid.nx) * grid.ny, 1.0),
+      drag_beta_(drag_coefficient_of(params.drag)),
+      porosity_cells_(porosity_stencil_of(params.porosity)) {}
 
-int Coupling::cell_of(double x, double y) const {
-  const int i = std::clamp(static_cast<int>(std::floor(x / grid_.h)), 0, grid_.nx - 1);
-  const int j = std::clamp(static_cast<int>(std::floor(y / grid_.h)), 0, grid_.ny - 1);
-  return grid_.cell(i, j);
-}
-
-// The cells of the 3 x 3 block around cell (i, j) that exist: inside the
-// walls and closed ends, wrapped across periodic ends.
-template <class F>
-static int for_each_block_cell(const GasGrid& g, int i, int j, bool periodic, F&& f) {
-  int cells = 0;
-  for (int dj = -1; dj <= 1; ++dj) {
-    const int jj = j + dj;
-    if (jj < 0 || jj >= g.ny) continue;
-    for (int di = -1; di <= 1; ++di) {
-      int ii = i + di;
-      if (periodic) ii = (ii + g.nx) % g.nx;
-      else if (ii < 0 || ii >= g.nx) continue;
-      f(g.cell(ii, jj));
-      ++cells;
-    }
-  }
-  return cells;
-}
-
-static int block_size(const GasGrid& g, int i, int j, bool periodic) {
-  return for_each_block_cell(g, i, j, periodic, [](int) {});
-}
-
-// Eq. (19) written so that the solid volume is conserved: each particle's
-// volume is spread evenly over the n cells of its 3 x 3 block (n = 9 in
-// the interior, fewer at a wall), and a cell's porosity is one minus the
-// solid it received over its volume. In the interior this is eq. (19)
-// exactly (a cell sees every particle of its nine cells, each with 1/9 of
-// its volume); at a wall no volume is lost to cells that do not exist, and
-// the cells' solid adds up to the particles' (before the floor).
+// Eq. (19) written so that the solid volume is conserved: the kernel
+// gives each particle's cells and weights, the cell takes V_p w / sum w,
+// and a cell's porosity is one minus the solid it received over its
+// volume. No volume is lost to cells beyond a wall: the cells' solid adds
+// up to the particles' (before the floor).
 void Coupling::compute_porosity(const Particles& p, bool periodic, std::vector<double>& solid_volume,
                                 std::vector<double>& porosity) const {
   solid_volume.assign(static_cast<std::size_t>(grid_.nx) * grid_.ny, 0.0);
   porosity.resize(solid_volume.size());
+  CellShares shares;
   for (std::size_t k = 0; k < p.size(); ++k) {
-    const int c = cell_of(p.x[k], p.y[k]);
-    const int i = c % grid_.nx, j = c / grid_.nx;
-    const double share = params_.particle_volume / block_size(grid_, i, j, periodic);
-    for_each_block_cell(grid_, i, j, periodic, [&](int cell) { solid_volume[cell] += share; });
+    porosity_cells_(grid_, p.x[k], p.y[k], periodic, shares);
+    for (int n = 0; n < shares.count; ++n)
+      solid_volume[shares.cell[n]] += params_.particle_volume * shares.weight[n] / shares.total;
   }
   const double cell_volume = grid_.cell_volume();
   for (std::size_t c = 0; c < porosity.size(); ++c)
@@ -64,9 +33,9 @@ void Coupling::compute_porosity(const Particles& p, bool periodic, std::vector<d
 }
 
 // The pressure-gradient force is taken the way the gas sees the solid: a
-// particle's share V_p / n in each cell of its block feels that cell's
-// gradient, so that the force on the particles is exactly what the gas's
-// -eps grad P leaves out, and the mixture's momentum balances.
+// particle's share V_p w / sum w in each cell the kernel gives it feels
+// that cell's gradient, so that the force on the particles is exactly what
+// the gas's -eps grad P leaves out, and the mixture's momentum balances.
 void Coupling::sample_gas(Particles& p, const GasSolver& gas, bool periodic) {
   const double Vp = params_.particle_volume, h = grid_.h;
   if (params_.pressure_gradient_force) {
@@ -77,18 +46,18 @@ void Coupling::sample_gas(Particles& p, const GasSolver& gas, bool periodic) {
         gas.pressure_gradient_at((i + 0.5) * h, (j + 0.5) * h, cell_gradient_x_[grid_.cell(i, j)],
                                  cell_gradient_y_[grid_.cell(i, j)]);
   }
+  CellShares shares;
   for (std::size_t k = 0; k < p.size(); ++k) {
     gas.velocity_at(p.x[k], p.y[k], p.gas_ux[k], p.gas_uy[k]);
-    const int c = cell_of(p.x[k], p.y[k]);
     if (params_.pressure_gradient_force) {
-      const int i = c % grid_.nx, j = c / grid_.nx;
+      porosity_cells_(grid_, p.x[k], p.y[k], periodic, shares);
       double gx = 0, gy = 0;
-      const int n = for_each_block_cell(grid_, i, j, periodic, [&](int cell) {
-        gx += cell_gradient_x_[cell];
-        gy += cell_gradient_y_[cell];
-      });
-      p.pressure_fx[k] = -Vp * gx / n;
-      p.pressure_fy[k] = -Vp * gy / n;
+      for (int n = 0; n < shares.count; ++n) {
+        gx += shares.weight[n] * cell_gradient_x_[shares.cell[n]];
+        gy += shares.weight[n] * cell_gradient_y_[shares.cell[n]];
+      }
+      p.pressure_fx[k] = -Vp * gx / shares.total;
+      p.pressure_fy[k] = -Vp * gy / shares.total;
     }
   }
 }
@@ -102,7 +71,7 @@ void Coupling::prepare_drag(Particles& p, const GasSolver& gas) {
     p.gas_ux[k] = ux;
     p.gas_uy[k] = uy;
     p.gas_porosity[k] = eps;
-    p.gas_beta[k] = di_felice_beta(params_.gas_density, params_.gas_viscosity, params_.radius, eps, slip);
+    p.gas_beta[k] = drag_beta_(params_.gas_density, params_.gas_viscosity, params_.radius, eps, slip);
   }
 }
 

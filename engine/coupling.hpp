@@ -1,30 +1,32 @@
 #pragma once
-// The CFD-DEM coupling: porosity around each particle (eq. 19), Di Felice
-// drag (eqs. 7-11, engine/drag.hpp), the drag source of each gas cell
-// (eq. 18) and the pressure-gradient force -V_p grad P.
+// The CFD-DEM coupling: porosity around each particle (eq. 19, a porosity
+// kernel: engine/coupling/porosity_kernel.hpp), the drag coefficient of
+// each particle (a drag law: engine/coupling/drag_law.hpp; the paper's is
+// Di Felice's, eqs. 7-11), the drag source of each gas cell (eq. 18) and
+// the pressure-gradient force -V_p grad P.
 //
-// Porosity (eq. 19, pseudo-3D volumes with depth = the pipe thickness).
-// Each particle's volume is spread evenly over its 3 x 3 block of cells
-// around the cell that holds its centre; a cell's porosity is one minus
-// the solid it received over its volume, and a particle sees the porosity
-// of its cell. In the interior that is eq. (19) exactly. Where the block
-// reaches past a wall (or a closed end) only the cells inside share the
-// volume: nothing is lost to cells that do not exist, so the cells' solid
-// adds up to the particles'. With periodic particle ends the block wraps
-// across x = length, where the particles' images are. The gas solver gets
-// the same field.
+// Porosity (pseudo-3D volumes with depth = the pipe thickness). The kernel
+// shares each particle's volume among the cells around it; a cell's
+// porosity is one minus the solid it received over its volume, and a
+// particle sees the porosity of its cell. The shares sum to one, walls and
+// closed ends included: the cells' solid adds up to the particles'. With
+// periodic particle ends the kernel wraps across x = length, where the
+// particles' images are. The gas solver gets the same field.
 //
 // Timing. At each fluid step (every fluid_dt) the coupling takes, for each
-// particle, its porosity and the Di Felice coefficient
-// beta = |f_f| / |u - v| at the present slip; the gas advances with the
-// drag of that moment taken implicitly in its own velocity
-// (engine/gas_solver.hpp: drag_coefficient); then each particle samples
-// the new gas velocity at its centre. In the DEM sub-steps up to the next
-// fluid step the drag is beta (u - v) with the particle's current v: the
-// particles see that gas field, and feel what the gas gave up.
+// particle, its porosity and the drag coefficient beta = |f_f| / |u - v|
+// at the present slip; the gas advances with the drag of that moment
+// taken implicitly in its own velocity (engine/gas_solver.hpp:
+// drag_coefficient); then each particle samples the new gas velocity at
+// its centre. In the DEM sub-steps up to the next fluid step the drag is
+// beta (u - v) with the particle's current v: the particles see that gas
+// field, and feel what the gas gave up.
 
+#include <string_view>
 #include <vector>
 
+#include "coupling/drag_law.hpp"
+#include "coupling/porosity_kernel.hpp"
 #include "gas_solver.hpp"
 #include "particles.hpp"
 
@@ -33,7 +35,7 @@ namespace pneumap {
 // Lower bound on porosity. A close-packed plane of spheres in the
 // pseudo-3D volume has eps = 1 - 0.9069 * 2/3 = 0.40; the floor sits below
 // that and only keeps eps^-chi finite when a cell's count fluctuates past
-// any real packing (overlaps, a 3 x 3 block truncated at a wall).
+// any real packing (overlaps, a kernel truncated at a wall).
 inline constexpr double porosity_floor = 0.35;
 
 struct CouplingParams {
@@ -42,6 +44,8 @@ struct CouplingParams {
   double radius = 0;         // m
   double particle_volume = 0;  // m^3, a sphere's
   bool pressure_gradient_force = false;
+  DragLaw drag = DragLaw::di_felice;
+  PorosityKernel porosity = PorosityKernel::paper_3x3;
 };
 
 class Coupling {
@@ -65,7 +69,9 @@ class Coupling {
   // the particle forces.
   void apply_drag(Particles& p);
 
-  int cell_of(double x, double y) const;
+  int cell_of(double x, double y) const { return cell_holding(grid_, x, y); }
+  std::string_view drag_law_name() const { return pneumap::drag_law_name(params_.drag); }
+  std::string_view porosity_kernel_name() const { return pneumap::porosity_kernel_name(params_.porosity); }
   const std::vector<double>& solid_volume() const { return solid_volume_; }
   const std::vector<double>& porosity() const { return porosity_; }
 
@@ -73,6 +79,8 @@ class Coupling {
   GasGrid grid_;
   CouplingParams params_;
   std::vector<double> solid_volume_, porosity_;
+  DragCoefficient drag_beta_;       // chosen once from params_.drag
+  PorosityStencil porosity_cells_;  // chosen once from params_.porosity
   std::vector<double> cell_gradient_x_, cell_gradient_y_;  // Pa/m, at cell centres
 };
 

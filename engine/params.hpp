@@ -9,6 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "coupling/drag_law.hpp"
+#include "coupling/porosity_kernel.hpp"
+
 namespace pneumap {
 
 enum class Orientation { vertical, horizontal };
@@ -62,7 +65,8 @@ struct GasParams {
   double velocity = 10.0;    // m/s, uniform inlet
   double start = 0.5;        // s
   double cell = 4.0e-3;      // m
-  std::string drag = "di_felice";
+  DragLaw drag = DragLaw::di_felice;                     // engine/coupling/drag_law.hpp
+  PorosityKernel porosity = PorosityKernel::paper_3x3;  // engine/coupling/porosity_kernel.hpp
   bool pressure_gradient_force = false;
   // SIMPLE: a fluid step has converged when the scaled mass and momentum
   // residuals are below `tolerance` (engine/gas_solver.hpp); one that has

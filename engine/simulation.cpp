@@ -88,6 +88,8 @@ Simulation::Simulation(const SceneParams& scene, const std::vector<ParticleInit>
     cp.radius = R;
     cp.particle_volume = std::numbers::pi * d * d * d / 6.0;
     cp.pressure_gradient_force = scene.gas.pressure_gradient_force;
+    cp.drag = scene.gas.drag;
+    cp.porosity = scene.gas.porosity;
     coupling_ = std::make_unique<Coupling>(grid, cp);
     p_.enable_gas();
     fluid_substeps_ = std::max(1L, std::lround(scene.time.fluid_dt / dt_));

@@ -171,7 +171,8 @@ const Choices<Integrator> integrator_names = {{"verlet", Integrator::verlet},
                                               {"velocity_verlet", Integrator::velocity_verlet}};
 const Choices<InitKind> init_names = {
     {"block", InitKind::block}, {"random", InitKind::random}, {"list", InitKind::list}, {"file", InitKind::file}};
-const Choices<std::string> drag_names = {{"di_felice", "di_felice"}};
+const Choices<DragLaw> drag_names(drag_law_names.begin(), drag_law_names.end());
+const Choices<PorosityKernel> porosity_names(porosity_kernel_names.begin(), porosity_kernel_names.end());
 
 const KeyList root_keys = {"name", "pipe", "gravity", "particles", "contact", "wall", "gas", "time", "output"};
 const KeyList pipe_keys = {"orientation", "length", "diameter", "thickness", "ends"};
@@ -179,8 +180,8 @@ const KeyList particle_keys = {"count", "loading", "diameter", "density", "init"
                                "spacing", "seed", "list", "file"};
 const KeyList contact_keys = {"stiffness", "tangential_stiffness", "damping", "damping_is",
                               "friction", "cohesion", "rolling_friction"};
-const KeyList gas_keys = {"density", "viscosity", "velocity", "start", "cell", "drag", "pressure_gradient_force",
-                          "tolerance", "max_iterations"};
+const KeyList gas_keys = {"density", "viscosity", "velocity", "start", "cell", "drag", "porosity",
+                          "pressure_gradient_force", "tolerance", "max_iterations"};
 const KeyList time_keys = {"duration", "dt", "fluid_dt", "integrator", "contact_onset"};
 const KeyList output_keys = {"every", "frames", "gas", "vtk"};
 
@@ -479,6 +480,7 @@ void SceneReader::read_gas(const Section& gas, SceneParams& s) {
   read(gas, "start", g.start, Range::non_negative);
   read(gas, "cell", g.cell, Range::positive);
   read_choice(gas, "drag", drag_names, g.drag);
+  read_choice(gas, "porosity", porosity_names, g.porosity);
   read(gas, "pressure_gradient_force", g.pressure_gradient_force);
   read(gas, "tolerance", g.tolerance, Range::positive);
   read_count(gas, "max_iterations", g.max_iterations);
@@ -851,6 +853,8 @@ std::string check_report(const std::string& path, const SceneParams& s) {
     line("fluid dt", fmt::format("{} s, DEM sub-steps per fluid step: {}", num(s.time.fluid_dt),
                                  std::lround(s.time.fluid_dt / s.time.dt)));
     line("gas CFL at the inlet velocity", num(s.gas.velocity * s.time.fluid_dt / s.gas.cell));
+    line("drag law", std::string(name_of(drag_names, s.gas.drag)));
+    line("porosity kernel", std::string(name_of(porosity_names, s.gas.porosity)));
   }
   return out;
 }

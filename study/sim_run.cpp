@@ -55,6 +55,13 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
   j.begin_array("stages");
   for (const auto& st : sim.stages()) j.value(st);
   j.end_array();
+  // The models the run was built with, by their scene names.
+  j.begin_object("models");
+  if (const Coupling* c = sim.coupling()) {
+    j.field("drag", std::string(c->drag_law_name()));
+    j.field("porosity", std::string(c->porosity_kernel_name()));
+  }
+  j.end_object();
   j.field("integrator", s.time.integrator == Integrator::verlet ? "verlet" : "velocity_verlet");
   j.begin_object("stability");
   j.field("collision_time", fig.collision_time);

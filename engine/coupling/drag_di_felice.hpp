@@ -6,7 +6,13 @@
 //   chi  = 3.7 - 0.65 exp(-(1.5 - log10 Re_p)^2 / 2)             (9)
 //   c_d0 = (0.63 + 4.8 / sqrt(Re_p))^2                           (10)
 //   Re_p = 2 rho_f R |u - v| / mu_f                              (11)
+//
+// Di Felice, R. (1994) The voidage function for fluid-particle interaction
+// systems. Int. J. Multiphase Flow 20, 153-159. Re_p is the paper's (11):
+// the slip |u - v| of the interstitial gas, without a porosity factor.
+// The default law (gas.drag: di_felice).
 
+#include <algorithm>
 #include <cmath>
 
 namespace pneumap {

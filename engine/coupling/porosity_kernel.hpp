@@ -1,0 +1,71 @@
+#pragma once
+// Porosity kernels (gas.porosity): how a particle's volume is shared among
+// the gas cells (eq. 19), and, with the same weights, how the particle
+// samples a cell field (the pressure gradient), so that the force the
+// particles feel is what the gas gives up and the mixture's momentum
+// balances (engine/coupling.cpp).
+//
+// A kernel, for a particle centred at (x, y), lists the cells it
+// contributes to with a weight each (CellShares). The weights need not sum
+// to one: the coupling divides by their sum. A kernel near a wall or a
+// closed end lists only the cells inside, and the normalisation, done once
+// here for every kernel, keeps all the particle's volume in the grid.
+// Across periodic ends a kernel wraps the column index.
+//
+// The kernel is picked once, as a function pointer: it runs once per
+// particle per fluid step, not in the DEM sub-steps.
+//
+// A new kernel: its header beside porosity_paper_3x3.hpp, a value in
+// PorosityKernel, its name in porosity_kernel_names, a case in
+// porosity_kernel.cpp, and its tests (tests/porosity_kernel_test.cpp).
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string_view>
+#include <utility>
+
+#include "../gas_solver.hpp"
+
+namespace pneumap {
+
+enum class PorosityKernel { paper_3x3 };
+
+inline constexpr std::array<std::pair<std::string_view, PorosityKernel>, 1> porosity_kernel_names = {{
+    {"paper_3x3", PorosityKernel::paper_3x3},  // eq. 19: the 3 x 3 cells around the particle's own
+}};
+
+std::string_view porosity_kernel_name(PorosityKernel kernel);
+
+// The cells one particle contributes to, and their weights.
+struct CellShares {
+  static constexpr int max_cells = 16;  // room for a 4 x 4 stencil
+  int count = 0;
+  std::array<int, max_cells> cell{};
+  std::array<double, max_cells> weight{};
+  double total = 0;  // sum of the weights
+
+  void clear() { count = 0, total = 0; }
+  void add(int c, double w) {
+    cell[count] = c;
+    weight[count] = w;
+    total += w;
+    ++count;
+  }
+  // The fraction of the particle that cell k holds; these sum to 1.
+  double fraction(int k) const { return weight[k] / total; }
+};
+
+using PorosityStencil = void (*)(const GasGrid& grid, double x, double y, bool periodic, CellShares& out);
+
+PorosityStencil porosity_stencil_of(PorosityKernel kernel);
+
+// The cell that holds the point (x, y); a point on or past the outer edge
+// counts in the edge cell.
+inline int cell_holding(const GasGrid& g, double x, double y) {
+  const int i = std::clamp(static_cast<int>(std::floor(x / g.h)), 0, g.nx - 1);
+  const int j = std::clamp(static_cast<int>(std::floor(y / g.h)), 0, g.ny - 1);
+  return g.cell(i, j);
+}
+
+}  // namespace pneumap
