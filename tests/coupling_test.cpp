@@ -1,6 +1,6 @@
 // The coupling's parts that need no gas flow: the porosity of eq. (19) at
-// walls and across the periodic end, the conservation of solid volume, and
-// Di Felice's drag (eqs. 7-11) against the equations written out.
+// walls and across the periodic end, and the conservation of solid volume.
+// The drag laws against their equations: tests/drag_law_test.cpp.
 
 #include <gtest/gtest.h>
 
@@ -8,43 +8,19 @@
 #include <numbers>
 #include <numeric>
 
+#include "coupling_fixture.hpp"
 #include "engine/coupling.hpp"
-#include "engine/drag.hpp"
 
 namespace pneumap {
 namespace {
 
-constexpr double d = 2.8e-3, R = 0.5 * d;
-
-struct Fixture {
-  GasGrid grid;
-  CouplingParams params;
-  Fixture() {
-    grid.nx = 25;
-    grid.ny = 10;
-    grid.h = 4e-3;
-    grid.thickness = d;
-    params.gas_density = 1.205;
-    params.gas_viscosity = 1.8e-5;
-    params.radius = R;
-    params.particle_volume = std::numbers::pi * d * d * d / 6;
-  }
-  double cell_volume() const { return grid.cell_volume(); }
-};
-
-Particles particles_at(const std::vector<std::pair<double, double>>& xy) {
-  Particles p;
-  p.resize(xy.size());
-  for (std::size_t k = 0; k < xy.size(); ++k) {
-    p.x[k] = xy[k].first;
-    p.y[k] = xy[k].second;
-    p.id[k] = static_cast<int>(k);
-  }
-  return p;
-}
+using test::d;
+using test::R;
+using test::CouplingFixture;
+using test::particles_at;
 
 TEST(Porosity, InteriorParticleSharesItsVolumeWithNineCells) {
-  Fixture f;
+  CouplingFixture f;
   Coupling c(f.grid, f.params);
   const Particles p = particles_at({{0.05, 0.02}});
   c.update_porosity(p, false);
@@ -55,7 +31,7 @@ TEST(Porosity, InteriorParticleSharesItsVolumeWithNineCells) {
 // Against the wall y = 0 the neighbourhood has two rows of three cells:
 // the particle's volume is spread over six cells, not diluted over nine.
 TEST(Porosity, ParticleAgainstAWallCountsOnlyCellsInside) {
-  Fixture f;
+  CouplingFixture f;
   Coupling c(f.grid, f.params);
   const Particles p = particles_at({{0.05, R}});
   c.update_porosity(p, false);
@@ -70,7 +46,7 @@ TEST(Porosity, ParticleAgainstAWallCountsOnlyCellsInside) {
 // neighbourhood of the first column, as its image does; with closed ends
 // it does not.
 TEST(Porosity, NeighbourhoodWrapsAcrossThePeriodicEnd) {
-  Fixture f;
+  CouplingFixture f;
   Coupling c(f.grid, f.params);
   const double L = f.grid.length();
   const Particles p = particles_at({{L - 1e-3, 0.02}});
@@ -84,7 +60,7 @@ TEST(Porosity, NeighbourhoodWrapsAcrossThePeriodicEnd) {
 }
 
 TEST(Porosity, CellsHoldAllTheSolidVolumeOnce) {
-  Fixture f;
+  CouplingFixture f;
   Coupling c(f.grid, f.params);
   std::vector<std::pair<double, double>> xy;
   for (int k = 0; k < 200; ++k) xy.push_back({std::fmod(k * 0.01237, f.grid.length()), R + std::fmod(k * 0.0071, 0.04 - d)});
@@ -102,29 +78,12 @@ TEST(Porosity, CellsHoldAllTheSolidVolumeOnce) {
 }
 
 TEST(Porosity, DenseCellsStopAtTheFloor) {
-  Fixture f;
+  CouplingFixture f;
   Coupling c(f.grid, f.params);
   // 40 particle centres in one cell: far past any packing.
   std::vector<std::pair<double, double>> xy(40, {0.05, 0.02});
   c.update_porosity(particles_at(xy), false);
   EXPECT_DOUBLE_EQ(c.porosity()[c.cell_of(0.05, 0.02)], porosity_floor);
-}
-
-// beta (u - v) against eqs. (7)-(11) evaluated directly.
-TEST(DiFelice, DragMatchesTheEquations) {
-  const double rho = 1.205, mu = 1.8e-5;
-  for (double slip : {0.01, 0.5, 3.0, 10.0, 30.0})
-    for (double eps : {0.4, 0.7, 1.0}) {
-      const double re = 2 * rho * R * slip / mu;                                          // (11)
-      const double cd0 = std::pow(0.63 + 4.8 / std::sqrt(re), 2);                         // (10)
-      const double chi = 3.7 - 0.65 * std::exp(-std::pow(1.5 - std::log10(re), 2) / 2);   // (9)
-      const double f0 = 0.5 * cd0 * rho * std::numbers::pi * R * R * slip * slip;         // (8)
-      const double f = f0 * std::pow(eps, -chi);                                          // (7)
-      EXPECT_NEAR(di_felice_beta(rho, mu, R, eps, slip) * slip, f, 1e-12 * f) << slip << " " << eps;
-    }
-  // Zero slip: a finite coefficient (the Stokes part of c_d0 times Re).
-  const double beta0 = di_felice_beta(rho, mu, R, 1.0, 0.0);
-  EXPECT_NEAR(beta0, 0.5 * 4.8 * 4.8 * std::numbers::pi * R * mu / 2, 1e-3 * beta0);
 }
 
 }  // namespace

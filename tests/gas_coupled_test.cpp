@@ -1,80 +1,17 @@
-// The coupled engine against analytic results: one particle in an upward
-// stream reaches Di Felice's terminal slip, and a fluidised bed's pressure
-// drop carries its weight.
+// The coupled engine against analytic results: a fluidised bed's pressure
+// drop carries its weight. (One particle's terminal slip under each drag
+// law: tests/drag_law_test.cpp.)
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "engine/drag.hpp"
 #include "engine/initial.hpp"
 #include "test_scenes.hpp"
 
 namespace pneumap::test {
 namespace {
-
-SceneParams gas_scene() {
-  SceneParams s = bare_scene();
-  s.gas.enabled = true;
-  s.gas.start = 0.0;
-  s.gas.pressure_gradient_force = false;
-  return s;
-}
-
-// Solves m g = f0(slip) eps^-chi for the slip by bisection.
-double terminal_slip(double m, double g, double rho, double mu, double eps) {
-  double lo = 0, hi = 100;
-  for (int k = 0; k < 200; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (di_felice_beta(rho, mu, 0.5 * 2.8e-3, eps, mid) * mid < m * g ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
-// A vertical pipe with periodic particle ends and an upward stream faster
-// than the terminal velocity: the particle rises at U - slip. It starts 5 %
-// off the expected slip, so after three relaxation times (v_t / 2g each,
-// the quadratic-drag time scale) the error left is well under 1 %. The
-// slip is measured against the gas velocity the particle sees, so the
-// particle's own wake in the gas does not enter.
-TEST(GasCoupled, SingleParticleReachesDiFeliceTerminalSlip) {
-  SceneParams s = gas_scene();
-  s.pipe.orientation = Orientation::vertical;
-  s.pipe.length = 0.4;
-  s.pipe.diameter = 0.04;
-  s.pipe.ends = Ends::periodic;
-  s.gravity[0] = -9.81;
-  s.gravity[1] = 0;
-  s.gas.cell = 0.01;
-  s.gas.velocity = 12.0;
-  s.time.fluid_dt = 5e-4;
-  s.time.dt = s.time.fluid_dt / std::ceil(s.time.fluid_dt / s.time.dt);
-  const double m = particle_mass(s.particles), d = s.particles.diameter;
-  const double cell_volume = s.gas.cell * s.gas.cell * s.pipe.thickness;
-  const double eps = 1 - std::numbers::pi * d * d * d / 6 / (9 * cell_volume);
-  const double slip = terminal_slip(m, 9.81, s.gas.density, s.gas.viscosity, eps);
-  set_particles(s, {{0.2, 0.02, s.gas.velocity - 1.05 * slip, 0, 0}});
-  Simulation sim(s, s.particles.list);
-  // The particle's own drag disturbs the gas it then samples, a little
-  // differently in each cell it crosses: the slip is averaged over the last
-  // 0.4 s, about one relaxation time.
-  const double t_end = 3 * slip / (2 * 9.81) + 0.4;
-  ASSERT_TRUE(sim.advance_to(t_end - 0.4)) << sim.watch().reason;
-  const Particles& p = sim.particles();
-  double measured = 0;
-  int samples = 0;
-  while (sim.time() < t_end) {
-    ASSERT_TRUE(sim.advance_to(sim.time() + 1e-3)) << sim.watch().reason;
-    measured += p.gas_ux[0] - p.vx[0];
-    ++samples;
-  }
-  measured /= samples;
-  std::printf("terminal slip %.5f m/s, Di Felice %.5f m/s (eps %.5f, after %.2f s)\n", measured, slip,
-              p.gas_porosity[0], t_end);
-  EXPECT_DOUBLE_EQ(p.gas_porosity[0], eps);
-  EXPECT_NEAR(measured, slip, 0.01 * slip);
-}
 
 // 1000 particles in the closed vertical pipe, gas at 3 m/s from the start
 // (about 3.5 times the minimum fluidisation velocity of Wen & Yu for these

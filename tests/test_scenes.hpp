@@ -29,6 +29,15 @@ inline SceneParams bare_scene(double dt_fraction_of_collision = 1.0 / 50.0) {
   return s;
 }
 
+// bare_scene with the gas on from t = 0 and no pressure-gradient force.
+inline SceneParams gas_scene() {
+  SceneParams s = bare_scene();
+  s.gas.enabled = true;
+  s.gas.start = 0.0;
+  s.gas.pressure_gradient_force = false;
+  return s;
+}
+
 inline void set_particles(SceneParams& s, std::vector<ParticleInit> ps) {
   s.particles.list = std::move(ps);
   s.particles.count = static_cast<int>(s.particles.list.size());
