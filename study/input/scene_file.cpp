@@ -164,7 +164,6 @@ std::optional<std::string> range_problem(double v, Range r) {
 template <class E>
 using Choices = std::vector<std::pair<std::string_view, E>>;
 
-const Choices<std::string> drag_names = {{"di_felice", "di_felice"}};
 
 const KeyList root_keys = {"name", "pipe", "gravity", "particles", "contact", "wall", "gas", "time", "output"};
 const KeyList pipe_keys = {"orientation", "length", "diameter", "thickness", "ends"};
@@ -176,8 +175,8 @@ const KeyList contact_keys = {"model", "stiffness", "tangential_stiffness", "you
 // The keys only one normal law reads (the others refuse them).
 const KeyList linear_only_keys = {"stiffness", "tangential_stiffness"};
 const KeyList hertz_only_keys = {"youngs_modulus", "poisson_ratio", "reference_speed"};
-const KeyList gas_keys = {"density", "viscosity", "velocity", "start", "cell", "drag", "pressure_gradient_force",
-                          "tolerance", "max_iterations"};
+const KeyList gas_keys = {"density", "viscosity", "velocity", "start", "cell", "drag", "porosity",
+                          "pressure_gradient_force", "tolerance", "max_iterations"};
 const KeyList time_keys = {"duration", "dt", "fluid_dt", "integrator", "contact_onset"};
 const KeyList output_keys = {"every", "frames", "gas", "vtk"};
 
@@ -532,7 +531,8 @@ void SceneReader::read_gas(const Section& gas, SceneParams& s) {
   read(gas, "velocity", g.velocity, Range::non_negative);
   read(gas, "start", g.start, Range::non_negative);
   read(gas, "cell", g.cell, Range::positive);
-  read_choice(gas, "drag", drag_names, g.drag);
+  read_choice(gas, "drag", drag_law_names, g.drag);
+  read_choice(gas, "porosity", porosity_kernel_names, g.porosity);
   read(gas, "pressure_gradient_force", g.pressure_gradient_force);
   read(gas, "tolerance", g.tolerance, Range::positive);
   read_count(gas, "max_iterations", g.max_iterations);
@@ -919,6 +919,8 @@ std::string check_report(const std::string& path, const SceneParams& s) {
     line("fluid dt", fmt::format("{} s, DEM sub-steps per fluid step: {}", num(s.time.fluid_dt),
                                  std::lround(s.time.fluid_dt / s.time.dt)));
     line("gas CFL at the inlet velocity", num(s.gas.velocity * s.time.fluid_dt / s.gas.cell));
+    line("drag law", std::string(name_of(drag_law_names, s.gas.drag)));
+    line("porosity kernel", std::string(name_of(porosity_kernel_names, s.gas.porosity)));
   }
   return out;
 }

@@ -10,6 +10,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "engine/names.hpp"
 #include "engine/simulation.hpp"
 #include "engine/stability.hpp"
 #include "study/output/frame_writers.hpp"
@@ -56,7 +57,16 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
   j.begin_array("stages");
   for (const auto& st : sim.stages()) j.value(st);
   j.end_array();
-  j.field("integrator", s.time.integrator == Integrator::verlet ? "verlet" : "velocity_verlet");
+  // The models the run was built with, by their scene names.
+  j.begin_object("models");
+  j.field("contact", std::string(name_of(normal_model_names, normal_model_of(sim.contact().pair))));
+  j.field("wall", std::string(name_of(normal_model_names, normal_model_of(sim.contact().wall))));
+  if (const Coupling* c = sim.coupling()) {
+    j.field("drag", std::string(c->drag_law_name()));
+    j.field("porosity", std::string(c->porosity_kernel_name()));
+  }
+  j.end_object();
+  j.field("integrator", std::string(name_of(integrator_names, s.time.integrator)));
   j.begin_object("stability");
   j.field("collision_time", fig.collision_time);
   j.field("collision_time_wall", fig.wall.collision_time);
