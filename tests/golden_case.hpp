@@ -111,8 +111,9 @@ inline Case read_case(const std::filesystem::path& path) {
     if (key != "steps" && key != "tolerance" && key != "scene" && key != "expected")
       throw CaseError(fmt::format("{}: unknown key {}", c.name, key));
   }
-  c.steps = static_cast<long>(number(root, "steps", c.name));
-  if (c.steps < 1) throw CaseError(c.name + ": steps must be at least 1");
+  const double steps = number(root, "steps", c.name);
+  if (!(steps >= 1) || steps != std::floor(steps)) throw CaseError(c.name + ": steps must be a whole number >= 1");
+  c.steps = static_cast<long>(steps);
   const YAML::Node tol = root["tolerance"];
   if (!tol || !tol.IsMap()) throw CaseError(c.name + ": needs a tolerance block {relative, floor}");
   c.tolerance.relative = number(tol, "relative", c.name + ": tolerance");
