@@ -7,12 +7,18 @@
 # cohesion-dominated limit until the spin is gone, and then hold.
 steps: 1000
 tolerance:
-  # 1e-9 relative: reordered arithmetic moves the last digits, and over
-  # 1000 steps of these few lasting contacts that grows to ~1e-13; a
-  # changed cohesion, rolling or friction term moves the 3rd digit. Floor:
-  # 1e-12 of the case's largest value of each kind of quantity.
-  relative: 1.0e-9
-  floor: 1.0e-12
+  # 1e-8 relative, floor 1e-9 of the case's largest |value| of each kind
+  # of quantity: the pyramid's net forces cancel contact forces of ~m g,
+  # so their rounding is relative to m g, not to themselves (~6e-10 of
+  # their own size in a build without FMA); a 1 % change of the cohesion
+  # or the rolling friction moves positions by ~1e-6 and velocities by
+  # ~1e-5.
+  # Measured when the case was made: building without -march=native (no
+  # FMA) moves the results by up to 4e-11 of their scale, a 1e-15 relative
+  # change of one initial coordinate by up to 1e-15; a 0.1 % stiffer
+  # spring moves them by 4e-3 relative.
+  relative: 1.0e-8
+  floor: 1.0e-9
 scene:
   name: golden-cohesion-rolling
   pipe: {orientation: horizontal, length: 0.2, diameter: 0.04, ends: closed}

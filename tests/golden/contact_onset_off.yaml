@@ -6,11 +6,16 @@
 # step of each contact and so everything after.
 steps: 40
 tolerance:
-  # 1e-9 relative: reordered arithmetic moves the last digits (~1e-14 here);
-  # switching the weights, or changing them, moves the 2nd or 3rd. Floor:
-  # 1e-12 of the case's largest value of each kind of quantity.
-  relative: 1.0e-9
-  floor: 1.0e-12
+  # 1e-8 relative, floor 1e-9 of the case's largest |value| of each kind
+  # of quantity, as its twin contact_onset_on.yaml: rounding reaches
+  # ~1e-11 through the small overlaps; switching the weights on moves the
+  # 2nd digit.
+  # Measured when the case was made: building without -march=native (no
+  # FMA) moves the results by up to 5e-14 of their scale, a 1e-15 relative
+  # change of one initial coordinate by up to 2e-11; a 0.1 % stiffer
+  # spring moves them by 1e-2 relative.
+  relative: 1.0e-8
+  floor: 1.0e-9
 scene:
   name: golden-contact-onset-off
   pipe: {orientation: horizontal, length: 0.2, diameter: 0.04, ends: closed}

@@ -8,12 +8,17 @@
 # this case's tolerance and does not hang on the iteration count.
 steps: 100
 tolerance:
-  # 1e-8 relative: reordered arithmetic in the DEM and in the gas solver's
-  # sweeps moves the last digits, and the converged SIMPLE iterations leave
-  # the field within ~1e-12 of its solution; a changed drag law, porosity
-  # or coupling moves the 2nd or 3rd digit. Floor: 1e-10 of the case's
-  # largest value of each kind of quantity.
-  relative: 1.0e-8
+  # 1e-9 relative, floor 1e-10 of the case's largest |value| of each kind
+  # of quantity: reordered arithmetic in the DEM and in the gas solver's
+  # sweeps moves the last digits, and with SIMPLE converged to 1e-12 a
+  # change of its iteration count moves the results by < 1e-11 (1e-11
+  # against 1e-12 differs by 7e-12); a changed pressure-gradient or drag
+  # force moves the 2nd or 3rd digit.
+  # Measured when the case was made: building without -march=native (no
+  # FMA) moves the results by up to 6e-14 of their scale, a 1e-15 relative
+  # change of one initial coordinate by up to 1e-15; a 0.1 % stiffer
+  # spring moves them by 9e-3 relative.
+  relative: 1.0e-9
   floor: 1.0e-10
 scene:
   name: golden-gas_pressure_gradient

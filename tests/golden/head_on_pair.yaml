@@ -5,11 +5,14 @@
 # its forces are the spring and dashpot of one overlap.
 steps: 36
 tolerance:
-  # 1e-9 relative: the same arithmetic reordered by a refactor moves the
-  # last digits (1e-16 per operation, ~1e-14 after these few steps); a
-  # changed stiffness, damping or integrator moves the 3rd digit or so. The
-  # floor, 1e-12 of the case's largest value of each kind of quantity, is for
-  # values that are zero or cancel to rounding.
+  # 1e-9 relative, and a floor of 1e-12 of the case's largest |value| of
+  # each kind of quantity for values that are zero or cancel to rounding:
+  # the same arithmetic reordered by a refactor moves the last digits, a
+  # changed force law the 3rd.
+  # Measured when the case was made: building without -march=native (no
+  # FMA) moves the results by up to 2e-16 of their scale, a 1e-15 relative
+  # change of one initial coordinate by up to 1e-12; a 0.1 % stiffer
+  # spring moves them by 1e-3 relative.
   relative: 1.0e-9
   floor: 1.0e-12
 scene:

@@ -4,11 +4,17 @@
 # of engine/contact_law.hpp). Mid-contact at the last step.
 steps: 40
 tolerance:
-  # 1e-9 relative: reordered arithmetic moves the last digits (~1e-14 here);
-  # a changed friction law or cap moves the 3rd. Floor: 1e-12 of the case's
-  # largest value of each kind of quantity, for values zero to rounding.
-  relative: 1.0e-9
-  floor: 1.0e-12
+  # 1e-8 relative, floor 1e-9 of the case's largest |value| of each kind
+  # of quantity: the sliding contact's force follows the normal overlap
+  # (~1e-5 m) and so the positions' rounding (~1e-17 m), which puts
+  # reordered arithmetic at ~1e-11; a changed friction law or cap moves
+  # the 3rd digit.
+  # Measured when the case was made: building without -march=native (no
+  # FMA) moves the results by up to 1e-14 of their scale, a 1e-15 relative
+  # change of one initial coordinate by up to 1e-11; a 0.1 % stiffer
+  # spring moves them by 1e-2 relative.
+  relative: 1.0e-8
+  floor: 1.0e-9
 scene:
   name: golden-oblique-sliding-pair
   pipe: {orientation: horizontal, length: 0.2, diameter: 0.04, ends: closed}

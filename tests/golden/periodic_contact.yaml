@@ -5,10 +5,15 @@
 # at the last step.
 steps: 150
 tolerance:
-  # 1e-9 relative: reordered arithmetic moves the last digits (~1e-14 here);
-  # a wrong image distance or wrap moves the first. Positions near x = 0
-  # have a small |x|, so the floor, 1e-12 of the case's largest x or y, also
-  # covers the wrap's subtraction of the length.
+  # 1e-9 relative, floor 1e-12 of the case's largest |value| of each kind
+  # of quantity (positions near x = 0 are small, so the floor, scaled by
+  # the largest x or y, also covers the wrap's subtraction of the length):
+  # reordered arithmetic moves the last digits, a wrong image distance or
+  # wrap the first.
+  # Measured when the case was made: building without -march=native (no
+  # FMA) moves the results by up to 3e-16 of their scale, a 1e-15 relative
+  # change of one initial coordinate by up to 4e-12; a 0.1 % stiffer
+  # spring moves them by 2e-3 relative.
   relative: 1.0e-9
   floor: 1.0e-12
 scene:

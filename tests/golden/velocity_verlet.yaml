@@ -3,12 +3,16 @@
 # velocities and spins falling onto the bottom wall and into one another.
 steps: 600
 tolerance:
-  # 1e-9 relative: reordered arithmetic moves the last digits, ~1e-13
-  # after 600 steps of a few contacts; a changed integrator (or position
-  # Verlet in its place) moves the 2nd digit. Floor: 1e-12 of the case's
-  # largest value of each kind of quantity.
-  relative: 1.0e-9
-  floor: 1.0e-12
+  # 1e-8 relative, floor 1e-9 of the case's largest |value| of each kind
+  # of quantity: over 600 steps of a few frictional contacts rounding
+  # reaches ~1e-11; position Verlet in its place, or a changed contact law,
+  # moves the 2nd or 3rd digit.
+  # Measured when the case was made: building without -march=native (no
+  # FMA) moves the results by up to 5e-14 of their scale, a 1e-15 relative
+  # change of one initial coordinate by up to 2e-11; a 0.1 % stiffer
+  # spring moves them by 2e-2 relative.
+  relative: 1.0e-8
+  floor: 1.0e-9
 scene:
   name: golden-velocity-verlet
   pipe: {orientation: horizontal, length: 0.2, diameter: 0.04, ends: closed}

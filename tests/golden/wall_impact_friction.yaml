@@ -4,9 +4,13 @@
 # mid-contact at the last step. Gravity on.
 steps: 182
 tolerance:
-  # 1e-9 relative: reordered arithmetic moves the last digits (~1e-14 here);
-  # a changed wall stiffness, damping or friction moves the 3rd. Floor:
-  # 1e-12 of the case's largest value of each kind of quantity.
+  # 1e-9 relative, floor 1e-12 of the case's largest |value| of each kind
+  # of quantity: reordered arithmetic moves the last digits, a changed
+  # wall stiffness, damping or friction the 3rd.
+  # Measured when the case was made: building without -march=native (no
+  # FMA) moves the results by up to 6e-16 of their scale, a 1e-15 relative
+  # change of one initial coordinate by up to 1e-15; a 0.1 % stiffer
+  # spring moves them by 5e-3 relative.
   relative: 1.0e-9
   floor: 1.0e-12
 scene:
