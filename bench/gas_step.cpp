@@ -35,8 +35,8 @@
 #include <cmath>
 #include <vector>
 
-#include "engine/gas_pressure.hpp"
-#include "engine/gas_solver.hpp"
+#include "engine/gas/gas_pressure.hpp"
+#include "engine/gas/gas_solver.hpp"
 
 namespace {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "coupling/drag_law.hpp"
-#include "coupling/porosity_kernel.hpp"
+#include "engine/coupling/drag_law.hpp"
+#include "engine/coupling/porosity_kernel.hpp"
 
 namespace pneumap {
 
@@ -82,7 +82,7 @@ struct GasParams {
   PorosityKernel porosity = PorosityKernel::paper_3x3;  // engine/coupling/porosity_kernel.hpp
   bool pressure_gradient_force = false;
   // SIMPLE: a fluid step has converged when the scaled mass and momentum
-  // residuals are below `tolerance` (engine/gas_solver.hpp); one that has
+  // residuals are below `tolerance` (engine/gas/gas_solver.hpp); one that has
   // not after max_iterations makes the run unstable.
   double tolerance = 1e-6;
   int max_iterations = 500;

@@ -33,7 +33,7 @@ struct Particles {
   // Scenes with gas only (empty otherwise): what the coupling sampled at
   // the last fluid step: gas velocity at the centre, porosity, the drag
   // coefficient beta = |f_f|/|u - v|, the pressure-gradient force
-  // (engine/coupling.hpp).
+  // (engine/coupling/coupling.hpp).
   std::vector<double> gas_ux, gas_uy, gas_porosity, gas_beta, pressure_fx, pressure_fy;
   std::vector<std::int32_t> id;
 

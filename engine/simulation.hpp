@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "engine/contact/kernels.hpp"
-#include "coupling.hpp"
-#include "gas_solver.hpp"
+#include "engine/coupling/coupling.hpp"
+#include "engine/gas/gas_solver.hpp"
 #include "integrators.hpp"
 #include "neighbour_list.hpp"
 #include "params.hpp"
@@ -32,7 +32,7 @@ struct GasWatch {
   long fluid_steps = 0;
   long simple_iterations = 0;         // summed over the fluid steps
   int max_simple_iterations = 0;
-  double max_mass_residual = 0;       // scaled, engine/gas_solver.hpp
+  double max_mass_residual = 0;       // scaled, engine/gas/gas_solver.hpp
   double max_momentum_residual = 0;
   double max_continuity_ratio = 0;    // mass imbalance / inflow, after each step
   double max_cfl = 0;

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "engine/coupling.hpp"
+#include "engine/coupling/coupling.hpp"
 #include "engine/particles.hpp"
 
 namespace pneumap::test {

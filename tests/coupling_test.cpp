@@ -9,7 +9,7 @@
 #include <numeric>
 
 #include "coupling_fixture.hpp"
-#include "engine/coupling.hpp"
+#include "engine/coupling/coupling.hpp"
 
 namespace pneumap {
 namespace {

@@ -12,12 +12,12 @@
 
 #include "cli_support.hpp"
 #include "coupling_fixture.hpp"
-#include "engine/coupling.hpp"
+#include "engine/coupling/coupling.hpp"
 #include "engine/coupling/drag_di_felice.hpp"
 #include "engine/coupling/drag_gidaspow.hpp"
 #include "engine/coupling/drag_law.hpp"
 #include "engine/coupling/drag_wen_yu.hpp"
-#include "engine/gas_solver.hpp"
+#include "engine/gas/gas_solver.hpp"
 #include "test_scenes.hpp"
 
 namespace pneumap::test {

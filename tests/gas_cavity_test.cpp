@@ -30,7 +30,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/gas_solver.hpp"
+#include "engine/gas/gas_solver.hpp"
 
 namespace pneumap::test {
 namespace {

@@ -151,7 +151,7 @@ BedFigures fluidised_bed(bool pressure_gradient_force, double length = 1.0, doub
 // K (u_new - u_sampled) was felt by the gas only, a systematic 20 Pa of
 // 600 in this slugging bed, and both balances missed by 3-5 %. The
 // coupling now feeds the drag of the moment and lets the particles feel
-// the same beta against the new gas field (engine/coupling.cpp).
+// the same beta against the new gas field (engine/coupling/coupling.cpp).
 TEST(GasCoupled, FluidisedBedPressureDropCarriesItsWeight) {
   const BedFigures on = fluidised_bed(true);
   const double expected = on.weight + on.gas_column + on.momentum + on.gas_inertia;

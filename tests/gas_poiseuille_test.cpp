@@ -29,7 +29,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "engine/gas_solver.hpp"
+#include "engine/gas/gas_solver.hpp"
 
 namespace pneumap::test {
 namespace {

@@ -23,7 +23,7 @@
 
 #include <numbers>
 
-#include "drag_wen_yu.hpp"
+#include "engine/coupling/drag_wen_yu.hpp"
 
 namespace pneumap {
 

@@ -1,8 +1,8 @@
-#include "drag_law.hpp"
+#include "engine/coupling/drag_law.hpp"
 
-#include "drag_di_felice.hpp"
-#include "drag_gidaspow.hpp"
-#include "drag_wen_yu.hpp"
+#include "engine/coupling/drag_di_felice.hpp"
+#include "engine/coupling/drag_gidaspow.hpp"
+#include "engine/coupling/drag_wen_yu.hpp"
 
 namespace pneumap {
 

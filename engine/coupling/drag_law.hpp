@@ -5,7 +5,7 @@
 // u the interstitial gas velocity at the particle, v the particle's.
 //
 // The law is picked once, as a function pointer: beta is evaluated once
-// per particle per fluid step (engine/coupling.cpp prepare_drag), and the
+// per particle per fluid step (engine/coupling/coupling.cpp prepare_drag), and the
 // DEM sub-steps only multiply the stored beta by the slip.
 //
 // A new law: its header beside these (beta with the signature below), a

@@ -1,6 +1,6 @@
-#include "porosity_kernel.hpp"
+#include "engine/coupling/porosity_kernel.hpp"
 
-#include "porosity_paper_3x3.hpp"
+#include "engine/coupling/porosity_paper_3x3.hpp"
 
 namespace pneumap {
 

@@ -3,7 +3,7 @@
 // the gas cells (eq. 19), and, with the same weights, how the particle
 // samples a cell field (the pressure gradient), so that the force the
 // particles feel is what the gas gives up and the mixture's momentum
-// balances (engine/coupling.cpp).
+// balances (engine/coupling/coupling.cpp).
 //
 // A kernel, for a particle centred at (x, y), lists the cells it
 // contributes to with a weight each (CellShares). The weights need not sum
@@ -25,7 +25,7 @@
 #include <string_view>
 #include <utility>
 
-#include "../gas_solver.hpp"
+#include "engine/gas/gas_solver.hpp"
 
 namespace pneumap {
 

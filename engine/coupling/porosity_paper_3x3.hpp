@@ -9,7 +9,7 @@
 // exist. Across periodic ends the block wraps, where the particles'
 // images are.
 
-#include "porosity_kernel.hpp"
+#include "engine/coupling/porosity_kernel.hpp"
 
 namespace pneumap {
 

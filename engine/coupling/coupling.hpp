@@ -16,7 +16,7 @@
 // Timing. At each fluid step (every fluid_dt) the coupling takes, for each
 // particle, its porosity and the drag coefficient beta = |f_f| / |u - v|
 // at the present slip; the gas advances with the drag of that moment
-// taken implicitly in its own velocity (engine/gas_solver.hpp:
+// taken implicitly in its own velocity (engine/gas/gas_solver.hpp:
 // drag_coefficient); then each particle samples the new gas velocity at
 // its centre. In the DEM sub-steps up to the next fluid step the drag is
 // beta (u - v) with the particle's current v: the particles see that gas
@@ -25,10 +25,10 @@
 #include <string_view>
 #include <vector>
 
-#include "coupling/drag_law.hpp"
-#include "coupling/porosity_kernel.hpp"
-#include "gas_solver.hpp"
-#include "particles.hpp"
+#include "engine/coupling/drag_law.hpp"
+#include "engine/coupling/porosity_kernel.hpp"
+#include "engine/gas/gas_solver.hpp"
+#include "engine/particles.hpp"
 
 namespace pneumap {
 

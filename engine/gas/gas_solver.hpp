@@ -24,7 +24,7 @@
 // moves the wall y = width at lid_velocity (Ghia, Ghia & Shin 1982).
 //
 // The engine knows nothing of files; this class knows nothing of particles:
-// the coupling (engine/coupling.hpp) writes porosity and drag and reads
+// the coupling (engine/coupling/coupling.hpp) writes porosity and drag and reads
 // velocity and pressure.
 
 #include <memory>

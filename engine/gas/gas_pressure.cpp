@@ -1,4 +1,4 @@
-#include "gas_pressure.hpp"
+#include "engine/gas/gas_pressure.hpp"
 
 #include <algorithm>
 #include <cstring>

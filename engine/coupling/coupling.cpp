@@ -1,4 +1,4 @@
-#include "coupling.hpp"
+#include "engine/coupling/coupling.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -98,7 +98,7 @@ void Coupling::feed_gas(const Particles& p, GasSolver& gas) const {
   // Eq. (18) at this moment, F = sum beta (u - v) / dV with the gas
   // velocity before the step, and its derivative K = sum beta / dV: the
   // gas takes -(F + K (u_new - u)) = -sum beta (u_new - v) / dV
-  // (engine/gas_solver.hpp), implicit, which a packed bed needs
+  // (engine/gas/gas_solver.hpp), implicit, which a packed bed needs
   // (K fluid_dt / (rho eps) ~ 2 at Table 1's values). The particles then
   // feel beta (u_new - v) over the next sub-steps, with the same beta:
   // the momentum the two exchange balances.

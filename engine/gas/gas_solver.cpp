@@ -21,14 +21,14 @@
 // the momentum residual, so mass_imbalance() checks the discretisation,
 // not the convergence.
 
-#include "gas_solver.hpp"
+#include "engine/gas/gas_solver.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "gas_lines.hpp"
-#include "gas_pressure.hpp"
+#include "engine/gas/gas_lines.hpp"
+#include "engine/gas/gas_pressure.hpp"
 
 namespace pneumap {
 
