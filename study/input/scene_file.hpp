@@ -7,35 +7,16 @@
 // All problems of a file are collected and thrown together, each naming the
 // file, the 1-based line and the dotted key, so a user fixes them in one go.
 
-#include <exception>
 #include <string>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
 
 #include "engine/params.hpp"
+#include "study/input/check_report.hpp"
+#include "study/input/yaml_input.hpp"
 
 namespace pneumap {
-
-struct InputError {
-  std::string file;
-  int line = 0;         // 1-based; 0 when unknown (a node built in code has no line)
-  std::string key;      // dotted, e.g. "particles.diameter"; empty when the whole file is meant
-  std::string message;
-  // "FILE:LINE: KEY: MESSAGE", leaving out the parts that are empty or 0.
-  std::string format() const;
-};
-
-// Bad input: `pneumap` turns it into exit code 2 (docs/cli.md).
-struct SceneInputError : std::exception {
-  explicit SceneInputError(std::vector<InputError> errors);
-  std::vector<InputError> errors;
-  // All errors, one per line, as they were when the exception was made.
-  const char* what() const noexcept override;
-
- private:
-  std::string text_;
-};
 
 // Reads and validates a scene file. Relative paths inside it (particles.file)
 // are relative to the scene file's folder. Throws SceneInputError.
@@ -53,18 +34,9 @@ SceneParams scene_from_yaml(const YAML::Node& root, const std::string& file,
 // docs/scene.md to this list.
 std::vector<std::string> scene_file_keys();
 
-// Parses YAML text from `file` (for messages): a syntax error is a
-// SceneInputError at its line. Scene and study files both read this way.
-YAML::Node parse_yaml(const std::string& file, const std::string& text);
-
 // The last frame of a frames.csv (header t,id,x,y,vx,vy,omega, see
 // docs/cli.md) as particles sorted by id. Extra columns are allowed.
 // Throws SceneInputError naming the file and line of each bad row.
 std::vector<ParticleInit> read_last_frame(const std::string& path);
-
-// What `pneumap check` prints for a validated scene: geometry, particles,
-// the collision times and dt figures of both contact laws, one "label: value"
-// per line.
-std::string check_report(const std::string& path, const SceneParams& s);
 
 }  // namespace pneumap

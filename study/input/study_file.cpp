@@ -18,13 +18,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
-
-const std::set<std::string> study_keys = {"study", "scene", "sweep", "seeds", "classify", "expect"};
+const KeyList study_keys = {"study", "scene", "sweep", "seeds", "classify", "expect"};
 // The keys of `classify`, and those of an `expect` row besides the swept
 // paths (and `seed` when the study has seeds).
-const std::set<std::string> classify_keys = {"from"};
-const std::set<std::string> expect_row_keys = {"regime", "source"};
+const KeyList classify_keys = {"from"};
+const KeyList expect_row_keys = {"regime", "source"};
+
+bool listed(const KeyList& keys, std::string_view key) {
+  return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
 
 std::vector<std::string> split_path(const std::string& path) {
   std::vector<std::string> parts;
@@ -153,8 +155,8 @@ void StudyReader::read_classify(const YAML::Node& classify) {
   }
   for (const auto& kv : classify) {
     const std::string k = kv.first.Scalar();
-    if (!classify_keys.count(k)) {
-      error(kv.first, "classify." + k, "unknown key");
+    if (!listed(classify_keys, k)) {
+      error(kv.first, "classify." + k, unknown_key_message(k, classify_keys));
       continue;
     }
     double v = 0;
@@ -294,7 +296,8 @@ Study StudyReader::read() {
   const YAML::Node root = parse_yaml(path_, study_.spec);
   if (!root.IsMap()) throw SceneInputError({InputError{path_, line_of(root), "", "expected a mapping"}});
   for (const auto& kv : root)
-    if (!study_keys.count(kv.first.Scalar())) error(kv.first, kv.first.Scalar(), "unknown key");
+    if (!listed(study_keys, kv.first.Scalar()))
+      error(kv.first, kv.first.Scalar(), unknown_key_message(kv.first.Scalar(), study_keys));
   if (!root["study"] || !root["study"].IsScalar() || root["study"].Scalar().empty())
     errors_.push_back({path_, root["study"] ? line_of(root["study"]) : 0, "study", "required: the study's name"});
   else
@@ -337,13 +340,13 @@ Study load_study(const std::string& path) { return StudyReader(path).read(); }
 
 std::vector<std::string> study_file_keys() {
   std::vector<std::string> keys;
-  for (const std::string& k : study_keys) {
-    const std::set<std::string>* sub = k == "classify" ? &classify_keys : k == "expect" ? &expect_row_keys : nullptr;
+  for (std::string_view k : study_keys) {
+    const KeyList* sub = k == "classify" ? &classify_keys : k == "expect" ? &expect_row_keys : nullptr;
     if (!sub) {
-      keys.push_back(k);
+      keys.emplace_back(k);
       continue;
     }
-    for (const std::string& s : *sub) keys.push_back(k + "." + s);
+    for (std::string_view s : *sub) keys.push_back(fmt::format("{}.{}", k, s));
   }
   return keys;
 }
