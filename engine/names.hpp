@@ -3,16 +3,10 @@
 // engine/params.hpp: the scene reader accepts exactly these, and every
 // output writes them.
 
-#include <array>
-#include <string_view>
-#include <utility>
-
-#include "params.hpp"
+#include "engine/name_table.hpp"
+#include "engine/params.hpp"
 
 namespace pneumap {
-
-template <class E, std::size_t N>
-using NameTable = std::array<std::pair<std::string_view, E>, N>;
 
 inline constexpr NameTable<Orientation, 2> orientation_names = {
     {{"vertical", Orientation::vertical}, {"horizontal", Orientation::horizontal}}};
@@ -28,12 +22,5 @@ inline constexpr NameTable<Integrator, 2> integrator_names = {
     {{"verlet", Integrator::verlet}, {"velocity_verlet", Integrator::velocity_verlet}}};
 inline constexpr NameTable<InitKind, 4> init_names = {
     {{"block", InitKind::block}, {"random", InitKind::random}, {"list", InitKind::list}, {"file", InitKind::file}}};
-
-template <class E, std::size_t N>
-constexpr std::string_view name_of(const NameTable<E, N>& table, E value) {
-  for (const auto& [text, v] : table)
-    if (v == value) return text;
-  return "?";
-}
 
 }  // namespace pneumap

@@ -6,12 +6,6 @@
 
 namespace pneumap {
 
-std::string_view drag_law_name(DragLaw law) {
-  for (const auto& [name, value] : drag_law_names)
-    if (value == law) return name;
-  return "unknown";
-}
-
 DragCoefficient drag_coefficient_of(DragLaw law) {
   switch (law) {
     case DragLaw::di_felice: return &di_felice_beta;

@@ -13,6 +13,8 @@
 // and its tests (tests/drag_law_test.cpp).
 
 #include <array>
+
+#include "engine/name_table.hpp"
 #include <string_view>
 #include <utility>
 
@@ -20,13 +22,13 @@ namespace pneumap {
 
 enum class DragLaw { di_felice, wen_yu, gidaspow };
 
-inline constexpr std::array<std::pair<std::string_view, DragLaw>, 3> drag_law_names = {{
+inline constexpr NameTable<DragLaw, 3> drag_law_names = {{
     {"di_felice", DragLaw::di_felice},  // Di Felice (1994), the paper's eqs. 7-11
     {"wen_yu", DragLaw::wen_yu},        // Wen & Yu (1966)
     {"gidaspow", DragLaw::gidaspow},    // Ergun (1952) below eps = 0.8, Wen & Yu above
 }};
 
-std::string_view drag_law_name(DragLaw law);
+inline std::string_view drag_law_name(DragLaw law) { return name_of(drag_law_names, law); }
 
 // beta (kg/s) from the gas density (kg/m^3) and viscosity (Pa s), the
 // particle radius (m), the porosity it sees and the slip |u - v| (m/s).

@@ -21,6 +21,8 @@
 
 #include <algorithm>
 #include <array>
+
+#include "engine/name_table.hpp"
 #include <cmath>
 #include <string_view>
 #include <utility>
@@ -31,11 +33,13 @@ namespace pneumap {
 
 enum class PorosityKernel { paper_3x3 };
 
-inline constexpr std::array<std::pair<std::string_view, PorosityKernel>, 1> porosity_kernel_names = {{
+inline constexpr NameTable<PorosityKernel, 1> porosity_kernel_names = {{
     {"paper_3x3", PorosityKernel::paper_3x3},  // eq. 19: the 3 x 3 cells around the particle's own
 }};
 
-std::string_view porosity_kernel_name(PorosityKernel kernel);
+inline std::string_view porosity_kernel_name(PorosityKernel kernel) {
+  return name_of(porosity_kernel_names, kernel);
+}
 
 // The cells one particle contributes to, and their weights.
 struct CellShares {
