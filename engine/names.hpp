@@ -1,5 +1,5 @@
 #pragma once
-// The words for the scene's choices (spec/scene.md), beside their enums in
+// The words for the scene's choices (docs/scene.md), beside their enums in
 // engine/params.hpp: the scene reader accepts exactly these, and every
 // output writes them.
 

@@ -14,7 +14,7 @@ double particle_inertia(const ParticleParams& p) {
   return 0.4 * particle_mass(p) * r * r;
 }
 
-// Pseudo-3D volumes (DESIGN.md): the pipe is length x diameter x thickness,
+// Pseudo-3D volumes (the paper's assumption, docs/scene.md): the pipe is length x diameter x thickness,
 // a particle is a sphere of its diameter.
 static double particle_volume_share(const SceneParams& s) {
   const double d = s.particles.diameter;

@@ -3,7 +3,7 @@
 // component, so the contact and integration loops stream through memory.
 //
 // Particles are spheres of one size moving in the x-y plane with one
-// angular velocity about z (DESIGN.md). The arrays are kept in cell order
+// angular velocity about z (the pseudo-3D reading, docs/scene.md). The arrays are kept in cell order
 // (re-sorted at every neighbour-list rebuild); `id` maps a slot back to the
 // particle's stable number.
 

@@ -3,7 +3,7 @@
 // stability watch.
 //
 // The step is a fixed list of stages chosen from what the scene enables
-// (DESIGN.md, engine/step_plan.hpp): a scene without friction has no
+// (engine/step_plan.hpp): a scene without friction has no
 // friction term and no contact history, one without rolling friction no
 // rolling stage, and so on. stages() names what ran.
 //

@@ -22,7 +22,7 @@ enum class Stage {
   gas, porosity, drag, pressure_gradient_force, verlet, velocity_verlet, periodic_ends,
 };
 inline constexpr int stage_count = static_cast<int>(Stage::periodic_ends) + 1;
-// The names summary.json lists (spec/interface.md).
+// The names summary.json lists (docs/cli.md).
 std::string_view stage_name(Stage s);
 
 struct StepPlan {

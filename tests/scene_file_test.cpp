@@ -95,7 +95,7 @@ TEST_F(SceneFile, GasBlockGivesGasDefaultsAndKeepsClosedUntilGas) {
 
 TEST_F(SceneFile, LoadingResolvesToCount) {
   const SceneParams s = load("particles:\n  loading: 0.16\n");
-  // DESIGN.md: about 1000 particles in the 0.04 m x 1.0 m pipe are loading 0.16
+  // The paper (docs/scene.md): about 1000 particles in the 0.04 m x 1.0 m pipe are loading 0.16
   // (1000 are 0.158 exactly); the count is the nearest whole particle.
   EXPECT_NEAR(s.particles.count, 1000, 20);
   const double one_particle = loading_of_count(s, 1);

@@ -11,7 +11,7 @@
 // momentum (the oblique-impact test). LAMMPS' gran/hooke does the same.
 //
 // Coulomb slip: the whole tangential force, spring and dashpot, is capped
-// at tan(phi) |f_cn| + c (DESIGN.md); the spring displacement is then set
+// at tan(phi) |f_cn| + c (the paper's slip rule); the spring displacement is then set
 // so that spring plus dashpot equal the cap, so a sliding contact stores no
 // more elastic energy than the cap allows.
 
