@@ -11,6 +11,9 @@
 //   R* = R/2 for two equal spheres, R on a flat wall.
 //
 // The normal spring's local stiffness is dF/d delta = 3/2 K delta^(1/2).
+// The tangential force is k_t(delta) xi with xi the displacement
+// accumulated over the contact (LAMMPS' `mindlin`, not `mindlin_rescale`),
+// capped by Coulomb's limit as for the linear law.
 // An undamped impact at speed v lasts 2.87 (m*^2 / (R* E*^2 v))^(1/5) and
 // reaches delta = (5 m* v^2 / (4 K))^(2/5): the collision time, and so the
 // stable step, depend on the speed, which the scene names
