@@ -92,7 +92,11 @@ struct TimeParams {
   double duration = 2.0;     // s
   double dt = 0;             // s, DEM step (auto already resolved)
   bool dt_was_auto = true;   // for reporting only
-  double fluid_dt = 1.0e-4;  // s
+  double fluid_dt = 1.0e-4;  // s, the fluid step when fixed
+  // fluid_dt: auto: each fluid step is the whole number of DEM steps that
+  // brings the gas CFL nearest fluid_cfl from below (Simulation::adaptive_fluid_substeps).
+  bool fluid_dt_auto = false;
+  double fluid_cfl = 0.5;
   Integrator integrator = Integrator::verlet;
   bool contact_onset = true; // eq. (13)
 };

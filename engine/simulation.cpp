@@ -94,7 +94,7 @@ Simulation::Simulation(const SceneParams& scene, const std::vector<ParticleInit>
     cp.porosity = scene.gas.porosity;
     coupling_ = std::make_unique<Coupling>(grid, cp);
     p_.enable_gas();
-    fluid_substeps_ = std::max(1L, std::lround(scene.time.fluid_dt / dt_));
+    if (!scene.time.fluid_dt_auto) fluid_substeps_ = std::max(1L, std::lround(scene.time.fluid_dt / dt_));
   }
   configure_ends(periodic_from_ <= 0.0);
 }
@@ -177,15 +177,22 @@ void Simulation::fluid_step() {
   coupling_->update_porosity(p_, periodic_);
   coupling_->prepare_drag(p_, *gas_);
   coupling_->feed_gas(p_, *gas_);
-  const GasStepReport r = gas_->step(scene_.time.fluid_dt);
+  if (scene_.time.fluid_dt_auto) fluid_substeps_ = adaptive_fluid_substeps();
+  const double fluid_dt = static_cast<double>(fluid_substeps_) * dt_;
+  const GasStepReport r = gas_->step(fluid_dt);
+  gas_speed_before_ = gas_speed_;
+  gas_speed_ = r.max_cfl * scene_.gas.cell / fluid_dt;
   GasWatch& g = gas_watch_;
+  g.min_fluid_dt = g.fluid_steps == 0 ? fluid_dt : std::min(g.min_fluid_dt, fluid_dt);
+  g.max_fluid_dt = std::max(g.max_fluid_dt, fluid_dt);
   ++g.fluid_steps;
   g.simple_iterations += r.iterations;
   g.max_simple_iterations = std::max(g.max_simple_iterations, r.iterations);
   g.max_mass_residual = std::max(g.max_mass_residual, r.mass_residual);
   g.max_momentum_residual = std::max(g.max_momentum_residual, r.momentum_residual);
   g.max_cfl = std::max(g.max_cfl, r.max_cfl);
-  g.pressure_drop_sum += gas_->pressure_drop();
+  g.pressure_drop_integral += gas_->pressure_drop() * fluid_dt;
+  g.fluid_time += fluid_dt;
   const double inflow = gas_->inflow_rate();
   if (inflow > 0) g.max_continuity_ratio = std::max(g.max_continuity_ratio, gas_->mass_imbalance() / inflow);
   char buf[200];
@@ -198,12 +205,36 @@ void Simulation::fluid_step() {
                   r.iterations, r.mass_residual, r.momentum_residual, scene_.gas.tolerance);
     mark_unstable(buf);
   } else if (r.max_cfl > max_fluid_cfl) {
-    std::snprintf(buf, sizeof buf, "fluid CFL %.3g exceeds %.3g: lower time.fluid_dt", r.max_cfl, max_fluid_cfl);
+    std::snprintf(buf, sizeof buf, "fluid CFL %.3g exceeds %.3g: lower %s", r.max_cfl, max_fluid_cfl,
+                  scene_.time.fluid_dt_auto ? "time.fluid_cfl" : "time.fluid_dt (or use fluid_dt: auto)");
     mark_unstable(buf);
   }
   coupling_->sample_gas(p_, *gas_, periodic_);
   steps_since_fluid_ = 0;
   g.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+long cfl_fluid_substeps(const SceneParams& s, double speed) {
+  const double longest = std::max(1.0, std::floor(s.output.every / s.time.dt * (1 + 1e-9)));
+  const double n = speed > 0 ? std::floor(s.time.fluid_cfl * s.gas.cell / (speed * s.time.dt)) : longest;
+  return static_cast<long>(std::clamp(n, 1.0, longest));
+}
+
+// fluid_dt: auto. The step that brings the CFL of the fastest gas to the
+// target: the gas as the last step left it, or the inlet velocity if
+// faster (the start-up, and a gas at rest that the inlet will set moving).
+// A gas that sped up over the last step is taken to speed up as much again
+// over this one (the start-up jet squeezing past a bed). The step may
+// shrink at once but grows by at most max_fluid_growth per step, so a
+// flow that accelerates within a step is not met with a step sized for
+// the calm before it.
+long Simulation::adaptive_fluid_substeps() const {
+  const double growth = gas_speed_before_ > 0 ? std::max(1.0, gas_speed_ / gas_speed_before_) : 1.0;
+  const long n = cfl_fluid_substeps(scene_, std::max(gas_speed_ * growth, scene_.gas.velocity));
+  // The first step starts from uniform flow, whose jets past the bed form
+  // within it: a quarter of the step the inlet velocity allows, grown from there.
+  if (gas_watch_.fluid_steps == 0) return std::max(1L, n / 4);
+  return std::min(n, std::max(1L, static_cast<long>(std::ceil(max_fluid_growth * fluid_substeps_))));
 }
 
 bool Simulation::advance_to(double t_end) {

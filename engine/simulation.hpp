@@ -37,17 +37,22 @@ struct GasWatch {
   double max_continuity_ratio = 0;    // mass imbalance / inflow, after each step
   double max_cfl = 0;
   double wall_seconds = 0;            // spent in the gas stages
-  // The pressure drop along the pipe (GasSolver::pressure_drop) summed
-  // after each fluid step, for its mean over an interval: one step's drop
-  // carries the incompressible response to that step's porosity change and
-  // swings by far more than its mean.
-  double pressure_drop_sum = 0;       // Pa
+  // The pressure drop along the pipe (GasSolver::pressure_drop) after each
+  // fluid step, integrated over the fluid steps' durations, for its mean
+  // over an interval: one step's drop carries the incompressible response
+  // to that step's porosity change and swings by far more than its mean.
+  double pressure_drop_integral = 0;  // Pa s
+  double fluid_time = 0;              // s, the fluid steps' durations summed
+  double min_fluid_dt = 0, max_fluid_dt = 0;  // s
 };
 
 // Beyond two cells per fluid step, the frozen gas field that the DEM
 // sub-steps see lags the gas by more than the 3 x 3 porosity neighbourhood
 // spans; the coupling no longer describes the flow.
 inline constexpr double max_fluid_cfl = 2.0;
+
+// fluid_dt: auto lets a fluid step be at most this much longer than the one before.
+inline constexpr double max_fluid_growth = 1.2;
 
 struct StabilityWatch {
   double max_overlap_ratio = 0;  // largest overlap / d seen so far
@@ -119,6 +124,7 @@ class Simulation {
   void mark_unstable(const std::string& why);
   void wrap_periodic();
   void fluid_step();
+  long adaptive_fluid_substeps() const;
   Velocity velocity(std::size_t slot) const;  // at time(), second order
 
   SceneParams scene_;
@@ -141,10 +147,17 @@ class Simulation {
   std::unique_ptr<GasSolver> gas_;
   std::unique_ptr<Coupling> coupling_;
   bool gas_on_ = false;
-  long fluid_substeps_ = 1;       // DEM steps per fluid step
+  long fluid_substeps_ = 1;       // DEM steps per fluid step (the current one, with fluid_dt: auto)
+  double gas_speed_ = 0;          // m/s, the fastest gas after the last fluid step
+  double gas_speed_before_ = 0;   // m/s, and after the one before
   long steps_since_fluid_ = 0;
   GasWatch gas_watch_;
 };
+
+// fluid_dt: auto: the DEM steps in a fluid step whose CFL at this gas speed
+// is nearest fluid_cfl from below, at least one, and at most a frame
+// interval (so a gas at rest is still stepped).
+long cfl_fluid_substeps(const SceneParams& s, double speed);
 
 // When a scene's ends become periodic: 0 for periodic, infinity for closed,
 // gas.start for closed_until_gas with gas.

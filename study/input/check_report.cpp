@@ -1,11 +1,13 @@
 #include "study/input/check_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string_view>
 
 #include <fmt/format.h>
 
 #include "engine/names.hpp"
+#include "engine/simulation.hpp"
 #include "engine/stability.hpp"
 #include "study/input/yaml_input.hpp"
 
@@ -31,7 +33,7 @@ std::string dt_reason(const SceneParams& s, const StabilityFigures& f) {
                         ? "auto: critical dt"
                         : fmt::format("auto: collision time / {}", steps_per_collision_auto);
   if (std::abs(s.time.dt - f.recommended_dt) > 1e-12 * f.recommended_dt)
-    why += s.gas.enabled ? ", shortened to divide fluid dt" : ", shortened to divide output.every";
+    why += s.gas.enabled && !s.time.fluid_dt_auto ? ", shortened to divide fluid dt" : ", shortened to divide output.every";
   return why;
 }
 
@@ -66,9 +68,17 @@ std::string check_report(const std::string& path, const SceneParams& s) {
     line("gas", fmt::format("{} m/s from t = {} s, {} x {} cells of {} m", num(s.gas.velocity), num(s.gas.start),
                             std::lround(s.pipe.length / s.gas.cell), std::lround(s.pipe.diameter / s.gas.cell),
                             num(s.gas.cell)));
-    line("fluid dt", fmt::format("{} s, DEM sub-steps per fluid step: {}", num(s.time.fluid_dt),
-                                 std::lround(s.time.fluid_dt / s.time.dt)));
-    line("gas CFL at the inlet velocity", num(s.gas.velocity * s.time.fluid_dt / s.gas.cell));
+    if (s.time.fluid_dt_auto) {
+      // The first fluid step, at the inlet velocity (later ones follow the gas).
+      const long n = cfl_fluid_substeps(s, s.gas.velocity);
+      line("fluid dt", fmt::format("auto: CFL target {}; at the inlet velocity {} s, DEM sub-steps per fluid "
+                                   "step: {}", num(s.time.fluid_cfl), num(static_cast<double>(n) * s.time.dt), n));
+      line("gas CFL at the inlet velocity", num(s.gas.velocity * static_cast<double>(n) * s.time.dt / s.gas.cell));
+    } else {
+      line("fluid dt", fmt::format("{} s, DEM sub-steps per fluid step: {}", num(s.time.fluid_dt),
+                                   std::lround(s.time.fluid_dt / s.time.dt)));
+      line("gas CFL at the inlet velocity", num(s.gas.velocity * s.time.fluid_dt / s.gas.cell));
+    }
     line("drag law", std::string(name_of(drag_law_names, s.gas.drag)));
     line("porosity kernel", std::string(name_of(porosity_kernel_names, s.gas.porosity)));
   }

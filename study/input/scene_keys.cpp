@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/names.hpp"
+#include "engine/simulation.hpp"
 #include "study/input/scene_file.hpp"
 #include "study/input/scene_reader.hpp"
 
@@ -21,7 +22,7 @@ const KeyList linear_only_keys = {"stiffness", "tangential_stiffness"};
 const KeyList hertz_only_keys = {"youngs_modulus", "poisson_ratio", "reference_speed"};
 const KeyList gas_keys = {"density", "viscosity", "velocity", "start", "cell", "drag", "porosity",
                           "pressure_gradient_force", "tolerance", "max_iterations"};
-const KeyList time_keys = {"duration", "dt", "fluid_dt", "integrator", "contact_onset"};
+const KeyList time_keys = {"duration", "dt", "fluid_dt", "fluid_cfl", "integrator", "contact_onset"};
 const KeyList output_keys = {"every", "frames", "gas", "vtk"};
 
 // The blocks of the root and the keys each may hold, for scene_file_keys():
@@ -173,7 +174,19 @@ void SceneReader::read_gas(const Section& gas, SceneParams& s) {
 std::optional<double> SceneReader::read_time(const Section& time, SceneParams& s) {
   TimeParams& t = s.time;
   read(time, "duration", t.duration, Range::positive);
-  read(time, "fluid_dt", t.fluid_dt, Range::positive);
+  const YAML::Node* fluid_dt = time.find("fluid_dt");
+  t.fluid_dt_auto = fluid_dt && fluid_dt->IsScalar() && fluid_dt->Scalar() == "auto";
+  if (!t.fluid_dt_auto) read(time, "fluid_dt", t.fluid_dt, Range::positive);
+  // The target must leave room below the CFL at which a run is stopped.
+  if (read(time, "fluid_cfl", t.fluid_cfl, Range::positive)) {
+    if (!t.fluid_dt_auto)
+      error(time.key_node("fluid_cfl"), "time.fluid_cfl",
+            "fluid_cfl is the target of fluid_dt: auto; this scene gives fluid_dt in seconds");
+    else if (t.fluid_cfl >= max_fluid_cfl)
+      error(*time.find("fluid_cfl"), "time.fluid_cfl",
+            fmt::format("must be below {} (a run whose fluid CFL exceeds it is stopped as unstable), got {}",
+                        num(max_fluid_cfl), num(t.fluid_cfl)));
+  }
   read_choice(time, "integrator", integrator_names, t.integrator);
   read(time, "contact_onset", t.contact_onset);
   return read_auto(time, "dt", Range::positive);

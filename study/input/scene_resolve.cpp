@@ -187,12 +187,14 @@ void SceneReader::resolve_dt(const Section& time, std::optional<double> dt, Scen
   s.time.dt_was_auto = !dt.has_value();
   if (!dt) {
     // The largest dt <= the recommended one that fits a whole number of
-    // times into fluid_dt (gas scenes: DEM sub-steps land on fluid steps)
-    // or else into output.every (frames land on their times).
+    // times into a fixed fluid_dt (gas scenes: DEM sub-steps land on fluid
+    // steps) or else into output.every (frames land on their times; with
+    // fluid_dt: auto a fluid step is a whole number of DEM steps anyway).
+    const bool fixed_fluid_dt = s.gas.enabled && !s.time.fluid_dt_auto;
     s.time.dt = f.recommended_dt;
-    if (s.gas.enabled && clean({"time.fluid_dt"}))
+    if (fixed_fluid_dt && clean({"time.fluid_dt"}))
       s.time.dt = s.time.fluid_dt / std::ceil(s.time.fluid_dt / f.recommended_dt);
-    else if (!s.gas.enabled && clean({"output.every"}))
+    else if (!fixed_fluid_dt && clean({"output.every"}))
       s.time.dt = s.output.every / std::ceil(s.output.every / f.recommended_dt);
   } else {
     s.time.dt = *dt;
@@ -204,8 +206,8 @@ void SceneReader::resolve_dt(const Section& time, std::optional<double> dt, Scen
       return;
     }
   }
-  // Without gas, fluid_dt is never used, so it is not held against dt.
-  if (!s.gas.enabled || !clean({"time.fluid_dt"})) return;
+  // Without gas, or with fluid_dt: auto, no fixed fluid_dt is held against dt.
+  if (!s.gas.enabled || s.time.fluid_dt_auto || !clean({"time.fluid_dt"})) return;
   const double substeps = s.time.fluid_dt / s.time.dt;
   if (s.time.fluid_dt < s.time.dt)
     error(time.node_or_block("fluid_dt"), "time.fluid_dt",

@@ -47,7 +47,9 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
   j.field("particles", static_cast<long>(sim.size()));
   j.field("loading", loading_of_count(s, static_cast<int>(sim.size())));
   j.field("dt", sim.dt());
-  j.field("fluid_dt", s.time.fluid_dt);
+  // With fluid_dt: auto, the mean fluid step (the gas object has its range).
+  const GasWatch& gw = sim.gas_watch();
+  j.field("fluid_dt", s.time.fluid_dt_auto && gw.fluid_steps > 0 ? gw.fluid_time / gw.fluid_steps : s.time.fluid_dt);
   j.field("steps", sim.steps());
   j.field("simulated_seconds", sim.time());
   j.field("wall_seconds", wall_seconds);
@@ -90,6 +92,10 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
     const GasWatch& g = sim.gas_watch();
     j.begin_object("gas");
     j.field("fluid_steps", g.fluid_steps);
+    j.field("fluid_dt_auto", s.time.fluid_dt_auto);
+    if (s.time.fluid_dt_auto) j.field("fluid_cfl", s.time.fluid_cfl);
+    j.field("fluid_dt_min", g.min_fluid_dt);
+    j.field("fluid_dt_max", g.max_fluid_dt);
     j.field("simple_iterations_mean",
             g.fluid_steps > 0 ? static_cast<double>(g.simple_iterations) / g.fluid_steps : 0.0);
     j.field("wall_seconds", g.wall_seconds);
@@ -135,7 +141,7 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
   if (opt.classify_from) classifier.emplace(pipe_geometry(s));
   Frame seen;  // what the classifier sees of a recorded frame
   std::vector<SeriesPoint> series;
-  double drop_sum = 0;  // the gas watch's sums at the last frame
+  double drop_integral = 0, drop_time = 0;  // the gas watch's sums at the last frame
   long drop_steps = 0;
   auto record = [&] {
     const bool classify = classifier && sim.time() >= *opt.classify_from - 0.5 * sim.dt();
@@ -144,12 +150,13 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
       double vx = 0;
       for (const ParticleView& p : snap) vx += p.vx;
       series.push_back({"mean_solids_velocity", sim.time(), snap.empty() ? 0.0 : vx / snap.size()});
-      // The pressure drop: its mean over the fluid steps since the last frame.
+      // The pressure drop: its time mean over the fluid steps since the last frame.
       if (sim.gas() && sim.gas_watch().fluid_steps > drop_steps) {
         const GasWatch& g = sim.gas_watch();
         series.push_back({"pressure_drop", sim.time(),
-                          (g.pressure_drop_sum - drop_sum) / static_cast<double>(g.fluid_steps - drop_steps)});
-        drop_sum = g.pressure_drop_sum;
+                          (g.pressure_drop_integral - drop_integral) / (g.fluid_time - drop_time)});
+        drop_integral = g.pressure_drop_integral;
+        drop_time = g.fluid_time;
         drop_steps = g.fluid_steps;
       }
       if (frames) frames->write(sim.time(), snap);
