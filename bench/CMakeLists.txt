@@ -11,6 +11,10 @@ if(benchmark_FOUND)
   # (the conjugate-gradient candidate) as maybe-uninitialised: a false
   # positive in a system header, silenced here only.
   target_compile_options(gas_step PRIVATE -Wno-maybe-uninitialized)
+  # contact_kernels: the pair kernel's cost per listed pair for each set of terms and law.
+  add_executable(contact_kernels contact_kernels.cpp)
+  target_link_libraries(contact_kernels PRIVATE pneumap_study benchmark::benchmark)
+  target_compile_definitions(contact_kernels PRIVATE PNEUMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # classify_frame: the classifier's statistics of one frame, on generated frames.
   add_executable(classify_frame classify_frame.cpp)
   target_include_directories(classify_frame PRIVATE ${PROJECT_SOURCE_DIR}/tests)

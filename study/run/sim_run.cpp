@@ -225,7 +225,13 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
                {"collision_time", fig.collision_time},
                {"dt_over_collision_time", sim.dt() / fig.collision_time},
                {"kinetic_energy", sim.kinetic_energy()}};
+  // The error indicators (docs/cli.md): energy drift where it means something.
+  if (std::isfinite(drift)) r.metrics.push_back({"energy_drift", drift});
   if (sim.gas()) {
+    const GasWatch& g = sim.gas_watch();
+    r.metrics.push_back({"max_mass_residual", g.max_mass_residual});
+    r.metrics.push_back({"max_momentum_residual", g.max_momentum_residual});
+    if (g.fluid_steps > 0) r.metrics.push_back({"fluid_dt_mean", g.fluid_time / g.fluid_steps});
     r.metrics.push_back({"max_cfl", sim.gas_watch().max_cfl});
     r.metrics.push_back({"max_simple_iterations", static_cast<double>(sim.gas_watch().max_simple_iterations)});
     r.metrics.push_back({"gas_wall_seconds", sim.gas_watch().wall_seconds});
