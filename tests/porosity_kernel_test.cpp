@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <set>
@@ -17,6 +18,7 @@
 #include "temp_folder.hpp"
 #include "engine/coupling/porosity_kernel.hpp"
 #include "engine/coupling/porosity_paper_3x3.hpp"
+#include "engine/coupling/porosity_smooth.hpp"
 
 namespace pneumap::test {
 namespace {
@@ -78,7 +80,7 @@ TEST_P(PorosityKernelTest, SolidVolumeIsConservedOverTheGrid) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Kernels, PorosityKernelTest,
-                         ::testing::Values(PorosityKernel::paper_3x3),
+                         ::testing::Values(PorosityKernel::paper_3x3, PorosityKernel::smooth),
                          [](const auto& info) { return std::string(porosity_kernel_name(info.param)); });
 
 // Eq. (19): a cell's porosity is 1 - (the volume of the particles in its
@@ -130,26 +132,190 @@ TEST(PaperKernel, BlockAtWallsAndAcrossThePeriodicEnd) {
   for (int k = 0; k < s.count; ++k) EXPECT_DOUBLE_EQ(s.fraction(k), 1.0 / 9);
 }
 
+// Every cell's fraction of one particle at (x, y), zero where it has none.
+std::vector<double> fractions_at(PorosityStencil kernel, const GasGrid& g, double x, double y, bool periodic) {
+  std::vector<double> w(static_cast<std::size_t>(g.nx) * g.ny, 0.0);
+  CellShares s;
+  kernel(g, x, y, periodic, s);
+  for (int k = 0; k < s.count; ++k) w[s.cell[k]] += s.fraction(k);
+  return w;
+}
+
+double largest_change(const std::vector<double>& a, const std::vector<double>& b) {
+  double m = 0;
+  for (std::size_t c = 0; c < a.size(); ++c) m = std::max(m, std::abs(a[c] - b[c]));
+  return m;
+}
+
+// Pairs of positions 2e-9 h apart on either side of a face: in the
+// interior (a column face, a row face), at the faces where the footprint
+// starts to reach the wall and the closed end, in the corner, and across
+// the periodic end (x = length - 1e-9 h and x = 1e-9 h are 2e-9 h apart).
+struct Crossing {
+  double x0, y0, x1, y1;
+  bool periodic;
+};
+
+std::vector<Crossing> face_crossings(const GasGrid& g) {
+  const double h = g.h, e = 1e-9 * h, L = g.length(), W = g.width();
+  return {{5 * h - e, 0.021, 5 * h + e, 0.021, false}, {0.051, 2 * h - e, 0.051, 2 * h + e, false},
+          {0.051, h - e, 0.051, h + e, false},         {0.051, W - h - e, 0.051, W - h + e, false},
+          {h - e, 0.021, h + e, 0.021, false},         {L - h - e, 0.021, L - h + e, 0.021, false},
+          {h - e, h - e, h + e, h + e, false},         {L - e, 0.021, e, 0.021, true}};
+}
+
+// A move of 2e-9 h changes a weight by at most 1e-9 per direction moved
+// (the slope is 1 / (2 h), the other direction's factor at most 1); 4e-9
+// is the diagonal move in the corner with a factor 2 to spare. paper_3x3
+// jumps by a ninth at the same faces: the check tells the kernels apart.
+TEST(SmoothKernel, WeightsAreContinuousAcrossCellFaces) {
+  const CouplingFixture f;
+  for (const Crossing& c : face_crossings(f.grid)) {
+    const auto a = fractions_at(&smooth_cells, f.grid, c.x0, c.y0, c.periodic);
+    const auto b = fractions_at(&smooth_cells, f.grid, c.x1, c.y1, c.periodic);
+    EXPECT_LT(largest_change(a, b), 4e-9) << c.x0 << ", " << c.y0 << " -> " << c.x1 << ", " << c.y1;
+  }
+  const Crossing interior = face_crossings(f.grid)[0];
+  EXPECT_GT(largest_change(fractions_at(&paper_3x3_cells, f.grid, interior.x0, interior.y0, false),
+                           fractions_at(&paper_3x3_cells, f.grid, interior.x1, interior.y1, false)),
+            0.1);
+}
+
+// Everywhere, not only at the faces tried above: along a diagonal through
+// the whole grid, walls and ends included, in steps of h / 1000, no weight
+// changes by more than the slope allows, (|dx| + |dy|) / (2 h), plus 1e-12
+// for the rounding of x / h.
+TEST(SmoothKernel, WeightsAreLipschitzAlongTheGrid) {
+  const CouplingFixture f;
+  const GasGrid& g = f.grid;
+  const double dx = 1e-3 * g.h, dy = dx * g.width() / g.length();
+  for (bool periodic : {false, true}) {
+    auto before = fractions_at(&smooth_cells, g, 0, 0, periodic);
+    double worst = 0;
+    for (int k = 1; k * dx < g.length(); ++k) {
+      const auto now = fractions_at(&smooth_cells, g, k * dx, k * dy, periodic);
+      worst = std::max(worst, largest_change(before, now));
+      before = now;
+    }
+    EXPECT_LT(worst, (dx + dy) / (2 * g.h) + 1e-12) << (periodic ? "periodic" : "closed");
+  }
+}
+
+// At a wall nothing is cut off: the mirrored weights sum to one before the
+// normalisation, and a particle touching the wall (s = R / h) keeps
+// (2 - s) / 2 of itself in the wall row. Across the periodic end the first
+// column holds s / 2 of a particle in the last, at a closed end the last
+// column keeps it. 1e-15: sums of three products of halves.
+TEST(SmoothKernel, VolumeAtWallsAndAcrossThePeriodicEnd) {
+  const CouplingFixture f;
+  const GasGrid& g = f.grid;
+  CellShares s;
+  for (const auto& [x, y] : awkward_positions(g))
+    for (bool periodic : {false, true}) {
+      smooth_cells(g, x, y, periodic, s);
+      EXPECT_NEAR(s.total, 1.0, 1e-15) << x << ", " << y;
+    }
+  auto row_share = [&](const std::vector<double>& w, int j) {
+    double sum = 0;
+    for (int i = 0; i < g.nx; ++i) sum += w[g.cell(i, j)];
+    return sum;
+  };
+  auto column_share = [&](const std::vector<double>& w, int i) {
+    double sum = 0;
+    for (int j = 0; j < g.ny; ++j) sum += w[g.cell(i, j)];
+    return sum;
+  };
+  const double sw = R / g.h;
+  EXPECT_NEAR(row_share(fractions_at(&smooth_cells, g, 0.051, R, false), 0), (2 - sw) / 2, 1e-15);
+  EXPECT_NEAR(row_share(fractions_at(&smooth_cells, g, 0.051, g.width() - R, false), g.ny - 1), (2 - sw) / 2,
+              1e-15);
+  const double x = g.length() - 0.1 * g.h;  // s = 0.9 in the last column
+  const auto wrapped = fractions_at(&smooth_cells, g, x, 0.021, true);
+  EXPECT_NEAR(column_share(wrapped, 0), 0.45, 1e-12);
+  EXPECT_NEAR(column_share(wrapped, g.nx - 1), 0.5, 1e-12);
+  EXPECT_NEAR(column_share(wrapped, g.nx - 2), 0.05, 1e-12);
+  const auto closed = fractions_at(&smooth_cells, g, x, 0.021, false);
+  EXPECT_NEAR(column_share(closed, 0), 0.0, 1e-15);
+  EXPECT_NEAR(column_share(closed, g.nx - 1), 0.95, 1e-12);
+}
+
+// A uniform bed, one particle per cell off the cell centres, through the
+// coupling: both kernels give every interior cell (two cells in from the
+// walls and ends, where paper_3x3's blocks are all whole) 1 - V_p / dV.
+// 1e-12: sums of a few dozen shares.
+TEST(SmoothKernel, UniformBedHasThePaperPorosity) {
+  CouplingFixture f;
+  const GasGrid& g = f.grid;
+  std::vector<std::pair<double, double>> xy;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) xy.push_back({(i + 0.3) * g.h, (j + 0.6) * g.h});
+  const Particles p = particles_at(xy);
+  const double uniform = 1 - f.params.particle_volume / g.cell_volume();
+  std::vector<double> eps[2];
+  for (int k : {0, 1}) {
+    f.params.porosity = k == 0 ? PorosityKernel::paper_3x3 : PorosityKernel::smooth;
+    Coupling c(g, f.params);
+    c.update_porosity(p, false);
+    eps[k] = c.porosity();
+  }
+  for (int j = 2; j < g.ny - 2; ++j)
+    for (int i = 2; i < g.nx - 2; ++i) {
+      EXPECT_NEAR(eps[0][g.cell(i, j)], uniform, 1e-12) << "paper_3x3 at " << i << ", " << j;
+      EXPECT_NEAR(eps[1][g.cell(i, j)], uniform, 1e-12) << "smooth at " << i << ", " << j;
+    }
+}
+
+// The mirror at the walls and closed ends: a bed that is its own mirror
+// image there (four particles a cell, at 0.3 and 0.7 of a cell along, 0.2
+// and 0.8 across) gets the same solid in every cell, the wall and end
+// cells included; paper_3x3 gives a wall cell 3/6 + 3/9 of the interior's.
+// The solid, not the porosity: four particles overfill a cell of this
+// pseudo-3D grid, where the porosity would sit at its floor. 1e-12 relative.
+TEST(SmoothKernel, MirrorKeepsASymmetricBedUniformAtWallsAndEnds) {
+  CouplingFixture f;
+  const GasGrid& g = f.grid;
+  std::vector<std::pair<double, double>> xy;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i)
+      for (double a : {0.3, 0.7})
+        for (double b : {0.2, 0.8}) xy.push_back({(i + a) * g.h, (j + b) * g.h});
+  const Particles p = particles_at(xy);
+  const double per_cell = 4 * f.params.particle_volume;
+  std::vector<double> solid[2], eps;
+  for (int k : {0, 1}) {
+    f.params.porosity = k == 0 ? PorosityKernel::paper_3x3 : PorosityKernel::smooth;
+    Coupling(g, f.params).compute_porosity(p, false, solid[k], eps);
+  }
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i)
+      EXPECT_NEAR(solid[1][g.cell(i, j)], per_cell, 1e-12 * per_cell) << "smooth at " << i << ", " << j;
+  EXPECT_NEAR(solid[0][g.cell(5, 0)], (3.0 / 6 + 3.0 / 9) * per_cell, 1e-12 * per_cell);
+}
+
 TEST(PorosityKernelNames, NamesAndSelection) {
   EXPECT_EQ(porosity_stencil_of(PorosityKernel::paper_3x3), &paper_3x3_cells);
+  EXPECT_EQ(porosity_stencil_of(PorosityKernel::smooth), &smooth_cells);
   for (const auto& [name, kernel] : porosity_kernel_names) EXPECT_EQ(porosity_kernel_name(kernel), name);
 }
 
-// gas.porosity: paper_3x3 is read; another name is refused at its line
-// and key, with the choices.
+// gas.porosity: paper_3x3 and smooth are read; another name is refused at
+// its line and key, with the choices.
 TEST(PorosityKernelNames, SceneKeyChoosesTheKernel) {
   TempFolder dir;
   const std::string base = "pipe:\n  orientation: horizontal\nparticles:\n  count: 10\ngas:\n  velocity: 5\n";
   EXPECT_EQ(load_scene(dir.write("good.yaml", base + "  porosity: paper_3x3\n")).gas.porosity,
             PorosityKernel::paper_3x3);
+  EXPECT_EQ(load_scene(dir.write("smooth.yaml", base + "  porosity: smooth\n")).gas.porosity,
+            PorosityKernel::smooth);
   try {
-    load_scene(dir.write("bad.yaml", base + "  porosity: smooth\n"));
-    ADD_FAILURE() << "gas.porosity: smooth was accepted";
+    load_scene(dir.write("bad.yaml", base + "  porosity: gaussian\n"));
+    ADD_FAILURE() << "gas.porosity: gaussian was accepted";
   } catch (const SceneInputError& e) {
     ASSERT_EQ(e.errors.size(), 1u);
     EXPECT_EQ(e.errors[0].key, "gas.porosity");
     EXPECT_EQ(e.errors[0].line, 7);
     EXPECT_NE(e.errors[0].message.find("paper_3x3"), std::string::npos) << e.errors[0].message;
+    EXPECT_NE(e.errors[0].message.find("smooth"), std::string::npos) << e.errors[0].message;
   }
 }
 

@@ -31,10 +31,11 @@
 
 namespace pneumap {
 
-enum class PorosityKernel { paper_3x3 };
+enum class PorosityKernel { paper_3x3, smooth };
 
-inline constexpr NameTable<PorosityKernel, 1> porosity_kernel_names = {{
+inline constexpr NameTable<PorosityKernel, 2> porosity_kernel_names = {{
     {"paper_3x3", PorosityKernel::paper_3x3},  // eq. 19: the 3 x 3 cells around the particle's own
+    {"smooth", PorosityKernel::smooth},        // the same block, weights continuous in the position
 }};
 
 inline std::string_view porosity_kernel_name(PorosityKernel kernel) {
