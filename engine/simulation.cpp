@@ -185,7 +185,9 @@ void Simulation::fluid_step() {
   g.max_mass_residual = std::max(g.max_mass_residual, r.mass_residual);
   g.max_momentum_residual = std::max(g.max_momentum_residual, r.momentum_residual);
   g.max_cfl = std::max(g.max_cfl, r.max_cfl);
-  g.pressure_drop_sum += gas_->pressure_drop();
+  const double drop = gas_->pressure_drop();
+  g.pressure_drop_sum += drop;
+  g.pressure_drop_square_sum += drop * drop;
   const double inflow = gas_->inflow_rate();
   if (inflow > 0) g.max_continuity_ratio = std::max(g.max_continuity_ratio, gas_->mass_imbalance() / inflow);
   char buf[200];

@@ -12,6 +12,8 @@
 //   while (sim.time() < scene.time.duration && sim.advance_to(sim.time() + 0.01)) record(sim);
 //   if (sim.watch().unstable) ...
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,6 +44,18 @@ struct GasWatch {
   // carries the incompressible response to that step's porosity change and
   // swings by far more than its mean.
   double pressure_drop_sum = 0;       // Pa
+  // Its square, summed the same way, for the pressure noise: how far one
+  // step's drop strays from the mean over the fluid steps since gas.start.
+  double pressure_drop_square_sum = 0;  // Pa^2
+
+  double pressure_drop_mean() const { return fluid_steps > 0 ? pressure_drop_sum / fluid_steps : 0.0; }
+  // The standard deviation of the per-step drop (population, over all the
+  // fluid steps); max(0, .) guards the rounding of a noiseless run.
+  double pressure_noise() const {
+    if (fluid_steps == 0) return 0.0;
+    const double mean = pressure_drop_mean();
+    return std::sqrt(std::max(0.0, pressure_drop_square_sum / fluid_steps - mean * mean));
+  }
 };
 
 // Beyond two cells per fluid step, the frozen gas field that the DEM

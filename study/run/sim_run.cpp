@@ -81,6 +81,10 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
     j.field("max_mass_residual", g.max_mass_residual);
     j.field("max_momentum_residual", g.max_momentum_residual);
     j.field("max_continuity_ratio", g.max_continuity_ratio);
+    // The drop one fluid step gives strays from the mean by this much
+    // (docs/cli.md): a figure of the coupling's noise, not of the flow.
+    j.field("pressure_drop_mean", g.pressure_drop_mean());
+    j.field("pressure_noise", g.pressure_noise());
   }
   if (std::isfinite(energy_drift)) j.field("energy_drift", energy_drift);
   else j.null_field("energy_drift");
@@ -94,6 +98,11 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
             g.fluid_steps > 0 ? static_cast<double>(g.simple_iterations) / g.fluid_steps : 0.0);
     j.field("wall_seconds", g.wall_seconds);
     j.field("wall_share", wall_seconds > 0 ? g.wall_seconds / wall_seconds : 0.0);
+    j.field("pressure_drop_mean", g.pressure_drop_mean());
+    j.field("pressure_noise", g.pressure_noise());
+    const double mean = g.pressure_drop_mean();
+    if (mean != 0) j.field("pressure_noise_ratio", g.pressure_noise() / std::abs(mean));
+    else j.null_field("pressure_noise_ratio");
     j.end_object();
   }
   j.field("neighbour_rebuilds", sim.neighbour_rebuilds());
@@ -222,6 +231,8 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
     r.metrics.push_back({"max_cfl", sim.gas_watch().max_cfl});
     r.metrics.push_back({"max_simple_iterations", static_cast<double>(sim.gas_watch().max_simple_iterations)});
     r.metrics.push_back({"gas_wall_seconds", sim.gas_watch().wall_seconds});
+    r.metrics.push_back({"pressure_drop_mean", sim.gas_watch().pressure_drop_mean()});
+    r.metrics.push_back({"pressure_noise", sim.gas_watch().pressure_noise()});
   }
   return r;
 }
