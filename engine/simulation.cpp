@@ -191,7 +191,9 @@ void Simulation::fluid_step() {
   g.max_mass_residual = std::max(g.max_mass_residual, r.mass_residual);
   g.max_momentum_residual = std::max(g.max_momentum_residual, r.momentum_residual);
   g.max_cfl = std::max(g.max_cfl, r.max_cfl);
-  g.pressure_drop_integral += gas_->pressure_drop() * fluid_dt;
+  const double drop = gas_->pressure_drop();
+  g.pressure_drop_integral += drop * fluid_dt;
+  g.pressure_drop_square_integral += drop * drop * fluid_dt;
   g.fluid_time += fluid_dt;
   const double inflow = gas_->inflow_rate();
   if (inflow > 0) g.max_continuity_ratio = std::max(g.max_continuity_ratio, gas_->mass_imbalance() / inflow);

@@ -12,6 +12,8 @@
 //   while (sim.time() < scene.time.duration && sim.advance_to(sim.time() + 0.01)) record(sim);
 //   if (sim.watch().unstable) ...
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,8 +44,22 @@ struct GasWatch {
   // over an interval: one step's drop carries the incompressible response
   // to that step's porosity change and swings by far more than its mean.
   double pressure_drop_integral = 0;  // Pa s
+  // Its square, integrated the same way, for the pressure noise: how far
+  // one step's drop strays from the mean over the fluid steps since gas.start.
+  double pressure_drop_square_integral = 0;  // Pa^2 s
   double fluid_time = 0;              // s, the fluid steps' durations summed
   double min_fluid_dt = 0, max_fluid_dt = 0;  // s
+
+  // The time means since gas.start (fluid steps of different lengths, with
+  // fluid_dt: auto, weigh by their length).
+  double pressure_drop_mean() const { return fluid_time > 0 ? pressure_drop_integral / fluid_time : 0.0; }
+  // The standard deviation of the per-step drop over the fluid steps since
+  // gas.start; max(0, .) guards the rounding of a noiseless run.
+  double pressure_noise() const {
+    if (fluid_time <= 0) return 0.0;
+    const double mean = pressure_drop_mean();
+    return std::sqrt(std::max(0.0, pressure_drop_square_integral / fluid_time - mean * mean));
+  }
 };
 
 // Beyond two cells per fluid step, the frozen gas field that the DEM
