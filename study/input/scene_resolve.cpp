@@ -16,6 +16,9 @@ namespace pneumap {
 
 namespace fs = std::filesystem;
 
+// GasSolver's smallest grid, each way.
+constexpr long min_gas_cells = 2;
+
 void SceneReader::check_sizes(const Section& particles, const Section& gas, const SceneParams& s) {
   if (clean({"particles.diameter", "pipe.diameter"}) && s.particles.diameter >= s.pipe.diameter)
     error(particles.node_or_block("diameter"), "particles.diameter",
@@ -29,6 +32,13 @@ void SceneReader::check_sizes(const Section& particles, const Section& gas, cons
       error(gas.node_or_block("cell"), "gas.cell",
             fmt::format("cell {} m does not divide {} {} m into whole cells ({} cells)", num(s.gas.cell), name,
                         num(size), num(cells)));
+    // The gas solver needs a neighbour cell each way (a pressure gradient
+    // across, a face between two cells along); one cell would pass check
+    // and then fail the run with no line to point at.
+    else if (std::lround(cells) < min_gas_cells)
+      error(gas.node_or_block("cell"), "gas.cell",
+            fmt::format("cell {} m gives {} cell(s) over {} {} m; the gas grid needs at least {} each way",
+                        num(s.gas.cell), std::lround(cells), name, num(size), min_gas_cells));
   }
 }
 
@@ -200,7 +210,7 @@ void SceneReader::resolve_dt(const Section& time, std::optional<double> dt, Scen
       error(time.node_or_block("dt"), "time.dt",
             fmt::format("dt {} s is above the stability limit {} s of the contact law, set by the {} "
                         "(collision time {} s); use dt: auto or a dt below the limit",
-                        num(*dt), num(f.critical_dt), f.limiting_mode, num(f.limiting_collision_time)));
+                        num(*dt), num_limit(f.critical_dt), f.limiting_mode, num(f.limiting_collision_time)));
       return;
     }
   }
