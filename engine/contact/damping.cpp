@@ -14,8 +14,10 @@ double linear_restitution(double zeta) {
 }
 
 double linear_damping_ratio(double restitution) {
-  const double l = std::log(restitution);
-  return -l / std::sqrt(std::numbers::pi * std::numbers::pi + l * l);
+  // 0 - log(e), not -log(e): e = 1 then gives +0, which `check` prints
+  // as 0 rather than -0.
+  const double l = 0.0 - std::log(restitution);
+  return l / std::sqrt(std::numbers::pi * std::numbers::pi + l * l);
 }
 
 namespace {
