@@ -56,7 +56,7 @@ std::string check_report(const std::string& path, const SceneParams& s) {
   line("particle mass", fmt::format("{} kg", num(particle_mass(s.particles))));
   out += contact_line("particle-particle", s.contact, f.pair);
   out += contact_line("particle-wall", s.wall, f.wall);
-  line("critical dt", fmt::format("{} s (set by the {})", num(f.critical_dt), f.limiting_mode));
+  line("critical dt", fmt::format("{} s (set by the {})", num_limit(f.critical_dt), f.limiting_mode));
   line("chosen dt", fmt::format("{} s ({})", num(s.time.dt), dt_reason(s, f)));
   line("dt / collision time", num(f.dt_over_collision_time));
   // The engine steps until it reaches the duration; a tiny tolerance keeps

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <utility>
 
@@ -58,6 +59,20 @@ std::string num(double x) {
   while (mantissa.back() == '0') mantissa.pop_back();
   if (mantissa.back() == '.') mantissa.pop_back();
   return mantissa + t.substr(e);
+}
+
+std::string num_limit(double x) {
+  if (!(x > 0) || !std::isfinite(x)) return num(x);
+  // Four significant digits of x, cut rather than rounded: 1.02196e-5 ->
+  // 1.021e-5. Stepping the scale down once more covers the rounding of
+  // the division itself.
+  const double scale = std::pow(10.0, std::floor(std::log10(x)) - 3);
+  double shown = std::floor(x / scale) * scale;
+  if (shown > x) shown -= scale;
+  // The printed text is read back by strtod, so what must not exceed x is
+  // the text's value: step down until it does not.
+  for (std::string t = num(shown);; t = num(shown -= scale))
+    if (std::strtod(t.c_str(), nullptr) <= x) return t;
 }
 
 // Whether x is a whole number to a relative tolerance (cell counts, sub-steps).

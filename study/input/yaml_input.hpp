@@ -50,6 +50,11 @@ std::string describe(const YAML::Node& n);
 // Numbers in messages and reports: 4 significant digits, and scientific
 // notation below 1e-3 so that time steps read as 1.205e-04, not 0.0001205.
 std::string num(double x);
+// num for an upper limit (the critical dt): the shown value is rounded
+// down, never above x, so a user who types the printed limit back in gets
+// a dt that is accepted, and a refusal never reads "dt 1.022e-05 s is
+// above the limit 1.022e-05 s".
+std::string num_limit(double x);
 // Whether x is a whole number to a relative tolerance (cell counts, sub-steps).
 bool is_whole(double x, double rel_tol = 1e-9);
 
