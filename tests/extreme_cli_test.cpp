@@ -1,0 +1,316 @@
+// Stiff and extreme scenes through `pneumap sim`: each runs clean, stops
+// as unstable with exit 3 and finite files, or is refused with exit 2 and
+// a message naming file, line and key (tests/extreme_support.hpp).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "cli_support.hpp"
+#include "extreme_support.hpp"
+
+namespace {
+
+using namespace pneumap::test;
+
+// The number of `check`'s "critical dt: X s (...)" line.
+double printed_critical_dt(const TempDir& dir, const std::string& yaml) {
+  const Result r = dir.run("check " + shell_quote(dir.write("check.yaml", yaml)));
+  EXPECT_EQ(r.code, 0) << r.err;
+  for (const std::string& l : lines_of(r.out))
+    if (l.rfind("critical dt: ", 0) == 0) return std::stod(l.substr(13));
+  ADD_FAILURE() << "no critical dt line:\n" << r.out;
+  return 0;
+}
+
+// --- stiffness with dt: auto ------------------------------------------------
+
+class Stiffness : public ::testing::TestWithParam<double> {};
+
+// dt: auto follows the collision time, which goes as 1/sqrt(k): a dt that
+// did not shrink with the spring would blow up the stiff beds.
+TEST_P(Stiffness, SettlingBedRunsCleanWithAutoDt) {
+  const double k = GetParam();
+  Scene s;
+  s.contact = fmt::format("  stiffness: {}\n", k);
+  s.time += "  dt: auto\n";
+  TempDir dir;
+  const Outcome o = run_sim(dir, s.yaml());
+  expect_clean(o);
+  const double dt = number_of(o.summary, "dt");
+  EXPECT_LE(dt, stability_number(o.summary, "critical_dt"));
+  // Table 1's 5e3 N/m gives 2.41e-6 s; dt sqrt(k) stays that within the
+  // shortening that makes dt divide output.every.
+  EXPECT_NEAR(dt * std::sqrt(k / 5e3), 2.41e-6, 0.02 * 2.41e-6) << "k " << k;
+}
+
+INSTANTIATE_TEST_SUITE_P(Extreme, Stiffness, ::testing::Values(5e3, 5e4, 5e5, 5e6, 5e7),
+                         [](const auto& info) { return fmt::format("k5e{}", std::lround(std::log10(info.param / 5))); });
+
+// --- dt around the critical dt that `check` prints -------------------------
+
+TEST(Extreme, DtJustUnderThePrintedCriticalDtRunsClean) {
+  TempDir dir;
+  Scene s;
+  s.time = "  duration: 0.03\n";
+  const double critical = printed_critical_dt(dir, s.yaml());
+  s.time += fmt::format("  dt: {:.6e}\n", 0.999 * critical);
+  const Outcome o = run_sim(dir, s.yaml());
+  expect_clean(o);
+  EXPECT_NEAR(number_of(o.summary, "dt"), 0.999 * critical, 1e-6 * critical);
+}
+
+TEST(Extreme, DtJustOverThePrintedCriticalDtIsRefusedNamingTheLimit) {
+  TempDir dir;
+  Scene s;
+  const double critical = printed_critical_dt(dir, s.yaml());
+  s.time += fmt::format("  dt: {:.6e}\n", 1.001 * critical);
+  const std::string yaml = s.yaml();
+  const Outcome o = run_sim(dir, yaml);
+  expect_refused(dir, o, line_starting(yaml, "  dt:"), "time.dt",
+                 {"stability limit", fmt::format("limit {:.4g} s", critical)});
+}
+
+// The printed limit is a dt the scene accepts: at 6e3 N/m the limit is
+// 1.02196e-5 s, which rounded to 4 digits (1.022e-05) lies above it, and
+// typing it back in was refused as "dt 1.022e-05 s is above the stability
+// limit 1.022e-05 s".
+TEST(Extreme, ThePrintedCriticalDtIsItselfAccepted) {
+  TempDir dir;
+  Scene s;
+  s.contact = "  stiffness: 6.0e3\n";
+  const double critical = printed_critical_dt(dir, s.yaml());
+  EXPECT_NEAR(critical, 1.02196e-5, 1.5e-3 * 1.02196e-5);
+  s.time += fmt::format("  dt: {:.4g}\n", critical);
+  const Result r = dir.run("check " + shell_quote(dir.write("at_limit.yaml", s.yaml())));
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
+// A study refuses a swept dt far above the limit before any case runs, at
+// the value's own line in the study file.
+TEST(Extreme, StudySweepingDtFarAboveTheLimitIsRefusedAtTheValue) {
+  TempDir dir;
+  dir.write("base.yaml", Scene().yaml());
+  const std::string study =
+      dir.write("study.yaml", "study: far\nscene: base.yaml\nsweep:\n  time.dt:\n    - 1.0e-6\n    - 1.0e-3\n");
+  const Result r = dir.run("run " + shell_quote(study) + " --db r.sqlite --quiet");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(names(r.err, study, 6, "sweep.time.dt")) << r.err;
+  EXPECT_TRUE(contains(r.err, "stability limit")) << r.err;
+  EXPECT_TRUE(contains(r.err, "case time.dt=0.001")) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "far")) << "a case ran although the study was refused";
+}
+
+// --- gas velocity -----------------------------------------------------------
+
+// No inlet flow: the gas stages run and only the particles stir the gas.
+TEST(Extreme, GasAtRestRunsClean) {
+  Scene s;
+  s.gas = "  velocity: 0\n  start: 0.0\n";
+  TempDir dir;
+  const Outcome o = run_sim(dir, s.yaml());
+  expect_clean(o);
+  const Json* stages = o.summary.get("stages");
+  ASSERT_TRUE(stages);
+  EXPECT_TRUE(stages->has_string("gas"));
+  EXPECT_LT(stability_number(o.summary, "max_cfl"), 0.2);
+}
+
+// 60 m/s through 4 mm cells at the default fluid_dt 1e-4 s is CFL 1.5 at
+// the inlet but past 2 between the particles of the bed: stopped.
+TEST(Extreme, Gas60MetresPerSecondAtDefaultFluidDtStopsOnCfl) {
+  Scene s;
+  s.gas = "  velocity: 60\n  start: 0.0\n";
+  s.time = "  duration: 0.02\n";
+  TempDir dir;
+  expect_unstable(run_sim(dir, s.yaml()), 0.02, "fluid CFL");
+}
+
+// With fluid_dt 2e-5 s (CFL 0.3 at the inlet) the run goes through.
+// Table 1's soft spring lets these fast impacts sink past 10 % of d, so
+// the bound here is the engine's own: below 0.5 d.
+TEST(Extreme, Gas60MetresPerSecondWithSmallFluidDtRuns) {
+  Scene s;
+  s.gas = "  velocity: 60\n  start: 0.0\n";
+  s.time = "  duration: 0.02\n  fluid_dt: 2.0e-5\n";
+  TempDir dir;
+  const Outcome o = run_sim(dir, s.yaml());
+  ASSERT_EQ(o.cli.code, 0) << o.cli.err;
+  EXPECT_EQ(status_of(o.summary), "ok");
+  EXPECT_LE(stability_number(o.summary, "max_cfl"), 2.0);
+  EXPECT_LT(stability_number(o.summary, "max_overlap_ratio"), 0.5);
+  // The gas has moved the bed: well above a settling bed's energy.
+  EXPECT_GT(number_of(o.summary, "kinetic_energy"), 1e-2);
+}
+
+// --- loading ----------------------------------------------------------------
+
+TEST(Extreme, LoadingOfOneParticleRunsClean) {
+  Scene s;
+  s.particles = "  loading: 0.001\n  init: block\n";
+  TempDir dir;
+  const Outcome o = run_sim(dir, s.yaml());
+  expect_clean(o);
+  EXPECT_EQ(number_of(o.summary, "particles"), 1);
+  EXPECT_EQ(lines_of(read_text(dir / "out/frames.csv")).size(), 1u + 3u);  // frames at 0, 0.005, 0.01
+}
+
+TEST(Extreme, DenseLoadingAtDefaultSpacingIsRefusedSayingWhy) {
+  Scene s;
+  s.particles = "  loading: 0.6\n  init: block\n";
+  const std::string yaml = s.yaml();
+  TempDir dir;
+  expect_refused(dir, run_sim(dir, yaml), line_starting(yaml, "  init:"), "particles.init",
+                 {"380 particles", "needs 0.1072 m of pipe", "lower the spacing"});
+}
+
+TEST(Extreme, DenseLoadingInATouchingBlockRunsClean) {
+  Scene s;
+  s.particles = "  loading: 0.6\n  init: block\n  spacing: 1.0\n";
+  TempDir dir;
+  const Outcome o = run_sim(dir, s.yaml());
+  expect_clean(o);
+  EXPECT_EQ(number_of(o.summary, "particles"), 380);
+}
+
+// --- damping ----------------------------------------------------------------
+
+struct DampingCase {
+  const char* name;
+  const char* contact;
+  const char* check_says;  // in `check`'s particle-particle line
+};
+
+class Damping : public ::testing::TestWithParam<DampingCase> {};
+
+TEST_P(Damping, RunsCleanAndCheckStatesTheLaw) {
+  Scene s;
+  s.contact = GetParam().contact;
+  TempDir dir;
+  const Result check = dir.run("check " + shell_quote(dir.write("check.yaml", s.yaml())));
+  ASSERT_EQ(check.code, 0) << check.err;
+  EXPECT_TRUE(contains(check.out, GetParam().check_says)) << check.out;
+  EXPECT_FALSE(contains(check.out, "-0,")) << "a signed zero printed:\n" << check.out;
+  expect_clean(run_sim(dir, s.yaml()));
+}
+
+const DampingCase damping_cases[] = {
+    {"ratio_0", "  damping: 0\n", "damping ratio 0, restitution 1"},
+    {"ratio_1", "  damping: 1\n", "damping ratio 1, restitution 0"},
+    {"restitution_1", "  damping: 1.0\n  damping_is: restitution\n", "damping ratio 0, restitution 1"},
+    {"restitution_0_01", "  damping: 0.01\n  damping_is: restitution\n", "restitution 0.01"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Extreme, Damping, ::testing::ValuesIn(damping_cases),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+// --- friction and cohesion ----------------------------------------------------
+
+TEST(Extreme, NoFrictionRunsCleanWithoutAFrictionStage) {
+  Scene s;
+  s.contact = "  friction: 0\n";
+  TempDir dir;
+  const Outcome o = run_sim(dir, s.yaml());
+  expect_clean(o);
+  EXPECT_FALSE(o.summary.get("stages")->has_string("friction"));
+}
+
+TEST(Extreme, FrictionOneRunsClean) {
+  Scene s;
+  s.contact = "  friction: 1\n";
+  TempDir dir;
+  const Outcome o = run_sim(dir, s.yaml());
+  expect_clean(o);
+  EXPECT_TRUE(o.summary.get("stages")->has_string("friction"));
+}
+
+// 1e-2 N against a particle weight of 1.3e-4 N: the tangential cap is
+// then the cohesion alone, and the bed still settles clean.
+TEST(Extreme, CohesionFarAboveTheWeightRunsClean) {
+  Scene s;
+  s.contact = "  cohesion: 1.0e-2\n";
+  TempDir dir;
+  const Outcome o = run_sim(dir, s.yaml());
+  expect_clean(o);
+  EXPECT_TRUE(o.summary.get("stages")->has_string("cohesion"));
+}
+
+// --- particle and gas cell sizes ------------------------------------------------
+
+// Porosity from the 3 x 3 stencil stays in (0, 1] however much solid a
+// cell gets: gas.csv's eps column.
+void expect_porosity_in_range(const TempDir& dir) {
+  const std::vector<std::string> rows = lines_of(read_text(dir / "out/gas.csv"));
+  ASSERT_GT(rows.size(), 1u);
+  double lowest = 1;
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    const double eps = std::stod(rows[r].substr(rows[r].rfind(',') + 1));
+    EXPECT_TRUE(eps > 0 && eps <= 1) << rows[r];
+    lowest = std::min(lowest, eps);
+  }
+  EXPECT_LT(lowest, 0.9) << "no cell holds solid: the bed is not where the gas is";
+}
+
+TEST(Extreme, ParticleLargerThanAGasCellRunsClean) {
+  Scene s;
+  s.length = 0.2;
+  s.particles = "  count: 100\n  init: block\n  diameter: 5.0e-3\n";
+  s.gas = "  velocity: 10\n  start: 0.005\n  cell: 4.0e-3\n";
+  TempDir dir;
+  expect_clean(run_sim(dir, s.yaml()));
+  expect_porosity_in_range(dir);
+}
+
+TEST(Extreme, GasCellSmallerThanTheParticleRunsClean) {
+  Scene s;
+  s.gas = "  velocity: 10\n  start: 0.005\n  cell: 2.0e-3\n";
+  s.time += "  fluid_dt: 2.5e-5\n";
+  TempDir dir;
+  expect_clean(run_sim(dir, s.yaml()));
+  expect_porosity_in_range(dir);
+}
+
+// Two cells across: the stencil of every particle spans the whole width.
+TEST(Extreme, GasCellOfHalfThePipeRunsClean) {
+  Scene s;
+  s.gas = "  velocity: 10\n  start: 0.005\n  cell: 0.02\n";
+  TempDir dir;
+  expect_clean(run_sim(dir, s.yaml()));
+  expect_porosity_in_range(dir);
+}
+
+// One cell across is no grid the gas solver can work on: refused at the
+// key, not a run that fails with exit 1 (as it did).
+TEST(Extreme, GasCellOfTheWholePipeIsRefusedAtTheKey) {
+  Scene s;
+  s.gas = "  velocity: 10\n  start: 0.005\n  cell: 0.04\n";
+  const std::string yaml = s.yaml();
+  TempDir dir;
+  expect_refused(dir, run_sim(dir, yaml), line_starting(yaml, "  cell:"), "gas.cell",
+                 {"1 cell(s) over pipe.diameter", "at least 2"});
+  const Result check = dir.run("check " + shell_quote(dir / "scene.yaml"));
+  EXPECT_EQ(check.code, 2) << "check passes a scene that sim cannot run:\n" << check.out;
+}
+
+// --- Hertz with dt: auto --------------------------------------------------------
+
+class Hertz : public ::testing::TestWithParam<double> {};
+
+TEST_P(Hertz, SettlingBedRunsCleanWithAutoDt) {
+  Scene s;
+  s.contact = fmt::format("  model: hertz\n  youngs_modulus: {}\n", GetParam());
+  s.time += "  dt: auto\n";
+  TempDir dir;
+  const Outcome o = run_sim(dir, s.yaml());
+  expect_clean(o);
+  EXPECT_EQ(o.summary.get("models")->get("contact")->string, "hertz");
+  EXPECT_LE(number_of(o.summary, "dt"), stability_number(o.summary, "critical_dt"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Extreme, Hertz, ::testing::Values(1e7, 1e10),
+                         [](const auto& info) { return fmt::format("E1e{:.0f}", std::log10(info.param)); });
+
+}  // namespace
