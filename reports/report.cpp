@@ -11,6 +11,7 @@
 #include "reports/phase_diagram.hpp"
 #include "reports/report_data.hpp"
 #include "reports/snapshots.hpp"
+#include "reports/stability_map.hpp"
 #include "reports/time_series.hpp"
 
 namespace pneumap {
@@ -115,6 +116,7 @@ ReportSummary write_report(const ReportOptions& opt) {
     };
     for (bool horizontal : {true, false})
       if (auto f = phase_diagram(study, horizontal, dir)) draw(*f, main_figures);
+    if (auto f = stability_map(study, dir)) draw(*f, main_figures);
     for (bool horizontal : {true, false})
       if (auto f = snapshot_panels(db, study, horizontal, dir)) draw(*f, main_figures);
     std::map<std::int64_t, std::string> series_of;

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 file(GLOB PNEUMAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(pneumap_tests ${PNEUMAP_TEST_SOURCES})
-target_link_libraries(pneumap_tests PRIVATE pneumap_study GTest::gtest_main)
+target_link_libraries(pneumap_tests PRIVATE pneumap_study pneumap_reports GTest::gtest_main)
 target_compile_definitions(pneumap_tests PRIVATE
   PNEUMAP_BINARY="$<TARGET_FILE:pneumap>"
   PNEUMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,0 +1,162 @@
+#include "reports/stability_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <vector>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "engine/stability.hpp"
+#include "reports/gnuplot.hpp"
+#include "study/input/scene_file.hpp"
+
+namespace pneumap {
+namespace {
+
+constexpr const char* stiffness_path = "contact.stiffness";
+constexpr const char* dt_path = "time.dt";
+
+// The value of `path` in a case key ("contact.stiffness=5000;time.dt=1e-07").
+std::optional<double> key_value(const std::string& case_key, const std::string& path) {
+  std::stringstream ss(case_key);
+  for (std::string part; std::getline(ss, part, ';');) {
+    if (part.rfind(path + "=", 0) != 0) continue;
+    const std::string text = part.substr(path.size() + 1);
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (!text.empty() && *end == '\0' && std::isfinite(v) && v > 0) return v;
+  }
+  return std::nullopt;
+}
+
+struct StatusStyle {
+  const char* status;  // as the database records it
+  const char* title;
+  int point;
+  const char* colour;
+};
+
+// ok and unstable are the two outcomes a run can have; failed is a run that
+// broke for another reason (not a numerical one) and is shown apart.
+const StatusStyle status_styles[] = {
+    {"done", "ok", 7, "#2ca02c"},
+    {"unstable", "unstable", 5, "#d62728"},
+    {"failed", "failed", 9, "#7f7f7f"},
+    {"pending", "not run yet", 6, "#bbbbbb"},
+    {"running", "not run yet", 6, "#bbbbbb"},
+};
+
+// The line is sampled this many times per decade of stiffness.
+constexpr int line_samples_per_decade = 8;
+
+}  // namespace
+
+std::optional<double> critical_dt_at(const std::string& scene_text, double stiffness) {
+  try {
+    YAML::Node root = YAML::Load(scene_text);
+    root["contact"]["stiffness"] = stiffness;
+    root["time"]["dt"] = "auto";
+    return stability_figures(scene_from_yaml(root, "(stored scene)", "")).critical_dt;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::optional<Figure> stability_map(const ReportStudy& study, const std::string& dir) {
+  struct Case {
+    const StudyRun* run;
+    double stiffness, dt;
+  };
+  std::vector<Case> cases;
+  for (const StudyRun& r : study.runs) {
+    const auto k = key_value(r.case_key, stiffness_path), dt = key_value(r.case_key, dt_path);
+    if (!k || !dt) return std::nullopt;  // not a stiffness x dt study
+    cases.push_back({&r, *k, *dt});
+  }
+  if (cases.empty()) return std::nullopt;
+  const auto [k_lo, k_hi] = std::minmax_element(cases.begin(), cases.end(),
+                                                [](const Case& a, const Case& b) { return a.stiffness < b.stiffness; });
+  const auto [dt_lo, dt_hi] =
+      std::minmax_element(cases.begin(), cases.end(), [](const Case& a, const Case& b) { return a.dt < b.dt; });
+  // Half a decade of room each side, so the end markers are not on the frame.
+  const double x0 = k_lo->stiffness / 3, x1 = k_hi->stiffness * 3;
+
+  const std::string stem = "stability-map";
+  std::string data = fmt::format("# stability map of study {}: written by pneumap report\n", study.name);
+  std::string plot;
+  int block = 0;
+  auto add_block = [&](const std::string& what, const std::string& rows, const std::string& clause) {
+    if (rows.empty()) return;
+    data += fmt::format("{}# block {}: {}\n{}", block ? "\n\n" : "", block, what, rows);
+    plot += fmt::format("{}  '{}.dat' index {} {}", plot.empty() ? "plot \\\n" : ", \\\n", stem, block, clause);
+    ++block;
+  };
+
+  // The critical dt of the study's scene (the first case's, whose other
+  // keys every case shares but for dt) along the stiffness axis.
+  std::string line_rows;
+  double line_lo = dt_lo->dt, line_hi = dt_hi->dt;
+  const int samples = static_cast<int>(std::ceil(std::log10(x1 / x0) * line_samples_per_decade));
+  for (int i = 0; i <= samples; ++i) {
+    const double k = x0 * std::pow(x1 / x0, static_cast<double>(i) / samples);
+    if (const auto c = critical_dt_at(cases.front().run->scene, k)) {
+      line_rows += fmt::format("{} {}\n", number(k), number(*c));
+      line_lo = std::min(line_lo, *c);
+      line_hi = std::max(line_hi, *c);
+    }
+  }
+  add_block("critical dt of the contact law (stiffness N/m, critical dt s)", line_rows,
+            "using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'critical dt (above: refused at input)'");
+
+  std::vector<std::string> done_titles;
+  for (const StatusStyle& st : status_styles) {
+    if (std::find(done_titles.begin(), done_titles.end(), st.title) != done_titles.end()) continue;
+    std::string rows;
+    for (const Case& c : cases)
+      for (const StatusStyle& s2 : status_styles)
+        if (c.run->status == s2.status && std::string(s2.title) == st.title)
+          rows += fmt::format("{} {} \"{}\" {}\n", number(c.stiffness), number(c.dt), c.run->case_key, c.run->status);
+    if (rows.empty()) continue;
+    done_titles.push_back(st.title);
+    add_block(fmt::format("cases {} (stiffness N/m, dt s, case, status)", st.title), rows,
+              fmt::format("using 1:2 with points pt {} ps 2 lc rgb '{}' title {}", st.point, st.colour,
+                          gnuplot_quote(st.title)));
+  }
+  write_file(dir, stem + ".dat", data);
+
+  const std::string body = fmt::format(
+      "set title {}\n"
+      "set xlabel 'contact.stiffness (N/m)'\n"
+      "set ylabel 'time.dt (s)'\n"
+      "set logscale xy\n"
+      "set format x '%.0e'\nset format y '%.0e'\n"
+      "set xrange [{}:{}]\nset yrange [{}:{}]\n"
+      "set grid lc rgb '#dddddd'\n"
+      // Top right lies above the line, where no case can be (refused).
+      "set key inside right top box opaque\n"
+      "{}\n",
+      gnuplot_quote(fmt::format("{}: stiffness x dt, {} runs", study.name, cases.size())), number(x0), number(x1),
+      number(line_lo / 3), number(line_hi * 3), plot);
+  write_file(dir, stem + ".gp",
+             fmt::format("# stability map of study {}, drawn by `gnuplot {}.gp` in this folder.\n"
+                         "# Written by pneumap report; restyle freely. Data: {}.dat (blocks named inside).\n",
+                         study.name, stem, stem) +
+                 both_terminals(stem, 960, 620, body));
+
+  Figure f;
+  f.stem = stem;
+  f.data = stem + ".dat";
+  f.title = "Stability map: contact stiffness x time step";
+  f.caption = fmt::format(
+      "Each of the {} cases at its contact.stiffness and time.dt, coloured by how it ended (ok: ran to the end; "
+      "unstable: stopped by the stability watch), under the critical dt of the contact law for this study's scene "
+      "at each stiffness. A dt above that line is refused when the study is read, and a study with a refused case "
+      "runs none, so refused cases are not in the database: the region above the line is theirs.",
+      cases.size());
+  return f;
+}
+
+}  // namespace pneumap
