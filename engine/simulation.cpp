@@ -182,9 +182,13 @@ void Simulation::fluid_step() {
   ++g.fluid_steps;
   g.simple_iterations += r.iterations;
   g.max_simple_iterations = std::max(g.max_simple_iterations, r.iterations);
-  g.max_mass_residual = std::max(g.max_mass_residual, r.mass_residual);
-  g.max_momentum_residual = std::max(g.max_momentum_residual, r.momentum_residual);
-  g.max_cfl = std::max(g.max_cfl, r.max_cfl);
+  // A step that blew up has no residual or CFL to speak of: its inf (NaN is
+  // dropped by std::max) would reach summary.json as null.
+  if (r.finite) {
+    g.max_mass_residual = std::max(g.max_mass_residual, r.mass_residual);
+    g.max_momentum_residual = std::max(g.max_momentum_residual, r.momentum_residual);
+    g.max_cfl = std::max(g.max_cfl, r.max_cfl);
+  }
   g.pressure_drop_sum += gas_->pressure_drop();
   const double inflow = gas_->inflow_rate();
   if (inflow > 0) g.max_continuity_ratio = std::max(g.max_continuity_ratio, gas_->mass_imbalance() / inflow);

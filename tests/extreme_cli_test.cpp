@@ -146,6 +146,19 @@ TEST(Extreme, Gas60MetresPerSecondWithSmallFluidDtRuns) {
   EXPECT_GT(number_of(o.summary, "kinetic_energy"), 1e-2);
 }
 
+// CFL 10 at the inlet: the first fluid step diverges. The run stops as
+// unstable, and the watch keeps the step's infinite residual out of
+// summary.json (where it was written as "max_momentum_residual": null).
+TEST(Extreme, GasStepThatDivergesStopsWithFiniteFigures) {
+  Scene s;
+  s.gas = "  velocity: 40\n  start: 0.0\n";
+  s.time = "  duration: 0.02\n  fluid_dt: 1.0e-3\n";
+  TempDir dir;
+  const Outcome o = run_sim(dir, s.yaml());
+  expect_unstable(o, 0.02, "non-finite gas");
+  EXPECT_TRUE(std::isfinite(stability_number(o.summary, "max_momentum_residual")));
+}
+
 // --- loading ----------------------------------------------------------------
 
 TEST(Extreme, LoadingOfOneParticleRunsClean) {
