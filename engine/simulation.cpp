@@ -188,13 +188,17 @@ void Simulation::fluid_step() {
   ++g.fluid_steps;
   g.simple_iterations += r.iterations;
   g.max_simple_iterations = std::max(g.max_simple_iterations, r.iterations);
-  g.max_mass_residual = std::max(g.max_mass_residual, r.mass_residual);
-  g.max_momentum_residual = std::max(g.max_momentum_residual, r.momentum_residual);
-  g.max_cfl = std::max(g.max_cfl, r.max_cfl);
-  const double drop = gas_->pressure_drop();
-  g.pressure_drop_integral += drop * fluid_dt;
-  g.pressure_drop_square_integral += drop * drop * fluid_dt;
-  g.fluid_time += fluid_dt;
+  // A step that blew up has no residual, CFL or pressure to speak of: its
+  // inf (NaN is dropped by std::max) would reach summary.json as null.
+  if (r.finite) {
+    g.max_mass_residual = std::max(g.max_mass_residual, r.mass_residual);
+    g.max_momentum_residual = std::max(g.max_momentum_residual, r.momentum_residual);
+    g.max_cfl = std::max(g.max_cfl, r.max_cfl);
+    const double drop = gas_->pressure_drop();
+    g.pressure_drop_integral += drop * fluid_dt;
+    g.pressure_drop_square_integral += drop * drop * fluid_dt;
+    g.fluid_time += fluid_dt;
+  }
   const double inflow = gas_->inflow_rate();
   if (inflow > 0) g.max_continuity_ratio = std::max(g.max_continuity_ratio, gas_->mass_imbalance() / inflow);
   char buf[200];
