@@ -56,4 +56,12 @@ std::string gnuplot_quote(const std::string& s) {
   return q + "'";
 }
 
+void PlotBlocks::add(const std::string& what, const std::string& rows, const std::string& clause) {
+  if (rows.empty()) return;
+  data += (blocks ? "\n\n# block " : "# block ") + std::to_string(blocks) + ": " + what + "\n" + rows;
+  plot += (plot.empty() ? "plot \\\n" : ", \\\n") + std::string("  '") + stem + ".dat' index " +
+          std::to_string(blocks) + " " + clause;
+  ++blocks;
+}
+
 }  // namespace pneumap

@@ -53,15 +53,8 @@ std::optional<Figure> phase_diagram(const ReportStudy& study, bool horizontal, c
   const bool shade = u.size() >= 3 && a.size() >= 3;
 
   // Data blocks, each after a comment naming it; the script plots them by index.
-  std::string data = fmt::format("# {} phase diagram of study {}: written by pneumap report\n", orientation, study.name);
-  std::string plot;
-  int block = 0;
-  auto add_block = [&](const std::string& what, const std::string& rows, const std::string& clause) {
-    if (rows.empty()) return;
-    data += fmt::format("{}# block {}: {}\n{}", block ? "\n\n" : "", block, what, rows);
-    plot += fmt::format("{}  '{}.dat' index {} {}", plot.empty() ? "plot \\\n" : ", \\\n", stem, block, clause);
-    ++block;
-  };
+  PlotBlocks blocks(stem,
+                    fmt::format("# {} phase diagram of study {}: written by pneumap report\n", orientation, study.name));
 
   if (shade)
     for (const RegimeStyle& st : regime_styles()) {
@@ -73,7 +66,7 @@ std::optional<Figure> phase_diagram(const ReportStudy& study, bool horizontal, c
         rows += fmt::format("{} {} {:.6g} {:.6g} {:.6g} {:.6g}\n", number(r->loading), number(r->gas_velocity), x0, x1,
                             y0, y1);
       }
-      add_block(fmt::format("{} region (loading U x0 x1 U0 U1)", st.name), rows,
+      blocks.add(fmt::format("{} region (loading U x0 x1 U0 U1)", st.name), rows,
                 fmt::format("using 1:2:3:4:5:6 with boxxyerror fs transparent solid 0.12 noborder lc rgb '{}' notitle",
                             st.colour));
     }
@@ -86,7 +79,7 @@ std::optional<Figure> phase_diagram(const ReportStudy& study, bool horizontal, c
       if (&style_of(*r) == &st)
         rows += fmt::format("{} {} \"{}\" {} {}\n", number(r->loading), number(r->gas_velocity), r->case_key,
                             r->regime.empty() ? r->status : r->regime, r->expected.empty() ? "-" : r->expected);
-    add_block(fmt::format("this project: {} (loading U case regime-or-status expected)", st.name), rows,
+    blocks.add(fmt::format("this project: {} (loading U case regime-or-status expected)", st.name), rows,
               fmt::format("using ($1{}):2 with points pt {} ps 2.2 lc rgb '{}' title {}", shift_left,
                           st.filled, st.colour, gnuplot_quote(st.name)));
   }
@@ -95,7 +88,7 @@ std::optional<Figure> phase_diagram(const ReportStudy& study, bool horizontal, c
     for (const StudyRun* r : runs)
       if (!r->expected.empty() && &style_of_regime(r->expected) == &st)
         rows += fmt::format("{} {} \"{}\" {}\n", number(r->loading), number(r->gas_velocity), r->case_key, r->expected);
-    add_block(fmt::format("expected: {} (loading U case expected)", st.name), rows,
+    blocks.add(fmt::format("expected: {} (loading U case expected)", st.name), rows,
               fmt::format("using ($1+{}):2 with points pt {} ps 2.2 lw 2 lc rgb '{}' title {}", number(dx), st.open,
                           st.colour, gnuplot_quote(std::string(st.name) + " (expected)")));
   }
@@ -105,12 +98,12 @@ std::optional<Figure> phase_diagram(const ReportStudy& study, bool horizontal, c
       if (!r->expected.empty() && (r->regime == r->expected) == agree)
         rows += fmt::format("{} {} \"{}\" {} {}\n", number(r->loading), number(r->gas_velocity), r->case_key,
                             r->regime.empty() ? r->status : r->regime, r->expected);
-    add_block(fmt::format("{} the expected label (loading U case regime expected)", agree ? "agrees with" : "differs from"),
+    blocks.add(fmt::format("{} the expected label (loading U case regime expected)", agree ? "agrees with" : "differs from"),
               rows,
               fmt::format("using 1:2:({}) with ellipses lw 2 lc rgb '{}' title '{}'", number(3.4 * dx),
                           agree ? "#2ca02c" : "#d62728", agree ? "agrees with expected" : "differs from expected"));
   }
-  write_file(dir, stem + ".dat", data);
+  write_file(dir, stem + ".dat", blocks.data);
 
   const std::string body = fmt::format(
       "set title {}\n"
@@ -125,7 +118,7 @@ std::optional<Figure> phase_diagram(const ReportStudy& study, bool horizontal, c
       "{}\n",
       gnuplot_quote(fmt::format("{}: {} pipe, {} runs", study.name, orientation, runs.size())),
       number(a.front() - 0.5 * sa), number(a.back() + 0.5 * sa), number(u.front() - 0.5 * su),
-      number(u.back() + 0.5 * su), tics(a), tics(u), plot);
+      number(u.back() + 0.5 * su), tics(a), tics(u), blocks.plot);
   write_file(dir, stem + ".gp",
              fmt::format("# {} phase diagram of study {}, drawn by `gnuplot {}.gp` in this folder.\n"
                          "# Written by pneumap report; restyle freely. Data: {}.dat (blocks named inside).\n",

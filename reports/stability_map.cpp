@@ -85,15 +85,7 @@ std::optional<Figure> stability_map(const ReportStudy& study, const std::string&
   const double x0 = k_lo->stiffness / 3, x1 = k_hi->stiffness * 3;
 
   const std::string stem = "stability-map";
-  std::string data = fmt::format("# stability map of study {}: written by pneumap report\n", study.name);
-  std::string plot;
-  int block = 0;
-  auto add_block = [&](const std::string& what, const std::string& rows, const std::string& clause) {
-    if (rows.empty()) return;
-    data += fmt::format("{}# block {}: {}\n{}", block ? "\n\n" : "", block, what, rows);
-    plot += fmt::format("{}  '{}.dat' index {} {}", plot.empty() ? "plot \\\n" : ", \\\n", stem, block, clause);
-    ++block;
-  };
+  PlotBlocks blocks(stem, fmt::format("# stability map of study {}: written by pneumap report\n", study.name));
 
   // The critical dt of the study's scene (the first case's, whose other
   // keys every case shares but for dt) along the stiffness axis.
@@ -108,7 +100,7 @@ std::optional<Figure> stability_map(const ReportStudy& study, const std::string&
       line_hi = std::max(line_hi, *c);
     }
   }
-  add_block("critical dt of the contact law (stiffness N/m, critical dt s)", line_rows,
+  blocks.add("critical dt of the contact law (stiffness N/m, critical dt s)", line_rows,
             "using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'critical dt (above: refused at input)'");
 
   std::vector<std::string> done_titles;
@@ -121,11 +113,11 @@ std::optional<Figure> stability_map(const ReportStudy& study, const std::string&
           rows += fmt::format("{} {} \"{}\" {}\n", number(c.stiffness), number(c.dt), c.run->case_key, c.run->status);
     if (rows.empty()) continue;
     done_titles.push_back(st.title);
-    add_block(fmt::format("cases {} (stiffness N/m, dt s, case, status)", st.title), rows,
+    blocks.add(fmt::format("cases {} (stiffness N/m, dt s, case, status)", st.title), rows,
               fmt::format("using 1:2 with points pt {} ps 2 lc rgb '{}' title {}", st.point, st.colour,
                           gnuplot_quote(st.title)));
   }
-  write_file(dir, stem + ".dat", data);
+  write_file(dir, stem + ".dat", blocks.data);
 
   const std::string body = fmt::format(
       "set title {}\n"
@@ -139,7 +131,7 @@ std::optional<Figure> stability_map(const ReportStudy& study, const std::string&
       "set key inside right top box opaque\n"
       "{}\n",
       gnuplot_quote(fmt::format("{}: stiffness x dt, {} runs", study.name, cases.size())), number(x0), number(x1),
-      number(line_lo / 3), number(line_hi * 3), plot);
+      number(line_lo / 3), number(line_hi * 3), blocks.plot);
   write_file(dir, stem + ".gp",
              fmt::format("# stability map of study {}, drawn by `gnuplot {}.gp` in this folder.\n"
                          "# Written by pneumap report; restyle freely. Data: {}.dat (blocks named inside).\n",
