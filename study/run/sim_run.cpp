@@ -18,6 +18,7 @@
 #include "pneumap/version.hpp"
 #include "study/run/progress.hpp"
 #include "study/run/classify_frames.hpp"
+#include "study/run/impact_probe.hpp"
 
 namespace pneumap {
 namespace {
@@ -32,8 +33,11 @@ bool conservative(const SceneParams& s) {
   return lossless(s.contact) && lossless(s.wall) && !s.gas.enabled;
 }
 
+using Figures = std::vector<std::pair<std::string, double>>;
+
 void write_summary(const std::string& path, const SceneParams& s, const Simulation& sim, const StabilityFigures& fig,
-                   double wall_seconds, double energy_drift, bool cancelled, const std::optional<Classification>& c) {
+                   double wall_seconds, double energy_drift, bool cancelled, const std::optional<Classification>& c,
+                   const Figures& impact) {
   const double particle_steps = static_cast<double>(sim.size()) * static_cast<double>(sim.steps());
   JsonWriter j;
   j.begin_object();
@@ -112,6 +116,11 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
     j.end_object();
   }
   j.field("neighbour_rebuilds", sim.neighbour_rebuilds());
+  if (!impact.empty()) {
+    j.begin_object("impact");
+    for (const auto& [name, value] : impact) j.field(name.c_str(), value);
+    j.end_object();
+  }
   if (c) {
     j.field("regime", c->regime);
     j.begin_object("classification");
@@ -184,6 +193,19 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
     }
   };
 
+  std::optional<ImpactProbe> probe;
+  if (ImpactProbe::applies(s)) probe.emplace(s, sim);
+  // An impact probe reads the state after every step; other runs step
+  // from frame to frame.
+  const auto advance = [&](double target) {
+    if (!probe) return sim.advance_to(target);
+    while (sim.time() < target - 0.5 * sim.dt()) {
+      if (!sim.advance_to(sim.time() + 0.5 * sim.dt())) return false;
+      probe->observe(sim);
+    }
+    return true;
+  };
+
   const bool lossless = conservative(s);
   const double e0 = lossless ? sim.total_energy() : 0.0;
   record();
@@ -202,7 +224,7 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
       break;
     }
     const double target = std::min(next_frame, sim.time() + chunk);
-    if (!sim.advance_to(target)) break;
+    if (!advance(target)) break;
     progress.update(sim.time(), sim.steps());
     if (sim.time() >= next_frame - 0.5 * sim.dt()) {
       record();
@@ -224,7 +246,8 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
   }
   // An unstable or cancelled run is no result: it gets no label.
   if (classifier && classifier->frames() > 0 && !r.unstable && !cancelled) r.classification = classifier->result();
-  write_summary((out / "summary.json").string(), s, sim, fig, wall, drift, cancelled, r.classification);
+  const Figures impact = probe && !sim.watch().unstable ? probe->metrics() : Figures{};
+  write_summary((out / "summary.json").string(), s, sim, fig, wall, drift, cancelled, r.classification, impact);
   const double particle_steps = static_cast<double>(sim.size()) * static_cast<double>(sim.steps());
   r.metrics = {{"wall_seconds", wall},
                {"steps", static_cast<double>(sim.steps())},
@@ -234,6 +257,7 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
                {"collision_time", fig.collision_time},
                {"dt_over_collision_time", sim.dt() / fig.collision_time},
                {"kinetic_energy", sim.kinetic_energy()}};
+  r.metrics.insert(r.metrics.end(), impact.begin(), impact.end());
   // The error indicators (docs/cli.md): energy drift where it means something.
   if (std::isfinite(drift)) r.metrics.push_back({"energy_drift", drift});
   if (sim.gas()) {

@@ -1,0 +1,29 @@
+# Error against run time, first reference: one head-on impact of two of
+# the paper's particles (Table 1: kappa 5e3 N/m, damping ratio 0.35, no
+# friction) at 1 m/s. The contact law promises a restitution of
+# exp(-pi z / sqrt(1 - z^2)) = 0.30919 and a duration of pi / omega_d =
+# 1.2049e-4 s; the run's own figures are its `restitution` and
+# `contact_duration` metrics (study/run/impact_probe.hpp). Swept: the DEM
+# step, from the paper's 1e-7 s (1,200 steps per collision) to a 12th of
+# the collision time, with and without the contact-onset correction.
+#
+#   pneumap run studies/convergence-dt-pair.yaml
+#   pneumap query --db results/convergence-dt-pair.sqlite "SELECT r.case_key,
+#     m.value AS restitution, abs(m.value / 0.30919 - 1) AS error, r.wall_seconds
+#     FROM runs r JOIN metrics m ON m.run_id = r.id WHERE m.name = 'restitution'"
+study: convergence-dt-pair
+scene:
+  name: head-on-pair
+  pipe: {orientation: horizontal, length: 0.2, diameter: 0.04, ends: closed}
+  gravity: 0
+  particles:
+    init: list
+    list:
+      - [0.0980, 0.02, 0.5, 0.0, 0.0]
+      - [0.1020, 0.02, -0.5, 0.0, 0.0]
+  contact: {friction: 0}
+  time: {duration: 0.004, dt: 1.0e-6}
+  output: {every: 0.001, frames: false}
+sweep:
+  time.dt: [1.0e-7, 3.0e-7, 1.0e-6, 2.5e-6, 5.0e-6, 1.0e-5]
+  time.contact_onset: [true, false]

@@ -1,0 +1,51 @@
+#pragma once
+// A run of one or two particles without gas is an impact experiment: its
+// first impact's restitution and contact duration, measured from the run,
+// are the figures the contact law promises (engine/contact/impact.hpp,
+// engine/stability.hpp), and so the analytic references of a convergence
+// study (a sweep of time.dt, time.integrator, time.contact_onset over such
+// a scene). The runner stores them as metrics beside wall_seconds.
+//
+// The gap between the surfaces (the pair's, or the particle's to its
+// nearest wall) is read after every step; touch and release are placed
+// within their steps by linear interpolation of the gap. The restitution
+// is the normal separation speed one step after release over the
+// approach speed one step before touch, along the line of centres (or the
+// wall's normal) at that moment.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/params.hpp"
+#include "engine/simulation.hpp"
+
+namespace pneumap {
+
+class ImpactProbe {
+ public:
+  static bool applies(const SceneParams& s) {
+    return !s.gas.enabled && (s.particles.count == 1 || s.particles.count == 2);
+  }
+  ImpactProbe(const SceneParams& s, const Simulation& sim);
+  void observe(const Simulation& sim);
+  // "restitution" and "contact_duration" (s) of the first impact, once it is over.
+  std::vector<std::pair<std::string, double>> metrics() const;
+
+ private:
+  struct Contact {
+    double gap;         // m, surface to surface; < 0 in contact
+    double nx, ny;      // unit normal from the particle (the first) to the other body
+    double approach;    // m/s, relative velocity along n (> 0 closing)
+  };
+  Contact measure(const Simulation& sim) const;
+
+  SceneParams scene_;
+  Contact last_{};
+  double t_last_ = 0;
+  double t_touch_ = -1, t_release_ = -1;
+  double approach_speed_ = 0, separation_speed_ = 0;
+  bool awaiting_separation_ = false;
+};
+
+}  // namespace pneumap
