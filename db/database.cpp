@@ -368,6 +368,13 @@ std::vector<SeriesPoint> Database::run_series(std::int64_t run_id) {
   return out;
 }
 
+std::optional<double> Database::run_metric(std::int64_t run_id, const std::string& name) {
+  Statement s(db_, "SELECT value FROM metrics WHERE run_id = ?1 AND name = ?2");
+  s.bind(1, run_id).bind(2, name);
+  if (!s.step()) return std::nullopt;
+  return sqlite3_column_double(s.raw(), 0);
+}
+
 Snapshot Database::run_snapshot(std::int64_t run_id) {
   Statement s(db_, "SELECT t, particle, x, y, vx, vy FROM snapshots WHERE run_id = ?1 ORDER BY particle");
   s.bind(1, run_id);

@@ -141,6 +141,8 @@ class Database {
   std::vector<StudyRecord> studies();
   std::vector<StudyRun> study_runs(std::int64_t study_id);
   std::vector<SeriesPoint> run_series(std::int64_t run_id);
+  // A run's metric by name; nullopt when the run has none of that name.
+  std::optional<double> run_metric(std::int64_t run_id, const std::string& name);
   Snapshot run_snapshot(std::int64_t run_id);
 
   // Any SQL; in read_only mode writes fail with DatabaseError.

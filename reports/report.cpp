@@ -6,6 +6,7 @@
 #include <map>
 
 #include "db/database.hpp"
+#include "reports/error_vs_runtime.hpp"
 #include "reports/figure.hpp"
 #include "reports/gnuplot.hpp"
 #include "reports/phase_diagram.hpp"
@@ -117,6 +118,7 @@ ReportSummary write_report(const ReportOptions& opt) {
     for (bool horizontal : {true, false})
       if (auto f = phase_diagram(study, horizontal, dir)) draw(*f, main_figures);
     if (auto f = stability_map(study, dir)) draw(*f, main_figures);
+    if (auto f = error_vs_runtime(db, study, rec.spec, dir)) draw(*f, main_figures);
     for (bool horizontal : {true, false})
       if (auto f = snapshot_panels(db, study, horizontal, dir)) draw(*f, main_figures);
     std::map<std::int64_t, std::string> series_of;

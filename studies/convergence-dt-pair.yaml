@@ -8,9 +8,9 @@
 # the collision time, with and without the contact-onset correction.
 #
 #   pneumap run studies/convergence-dt-pair.yaml
-#   pneumap query --db results/convergence-dt-pair.sqlite "SELECT r.case_key,
-#     m.value AS restitution, abs(m.value / 0.30919 - 1) AS error, r.wall_seconds
-#     FROM runs r JOIN metrics m ON m.run_id = r.id WHERE m.name = 'restitution'"
+#   pneumap report --db results/convergence-dt-pair.sqlite --out results/convergence-report
+# (error-vs-runtime.png and .csv: each run's error against the references
+# below, against its wall seconds).
 study: convergence-dt-pair
 scene:
   name: head-on-pair
@@ -24,6 +24,9 @@ scene:
   contact: {friction: 0}
   time: {duration: 0.004, dt: 1.0e-6}
   output: {every: 0.001, frames: false}
+reference:
+  - {metric: restitution, value: 0.30919, source: "exp(-pi z / sqrt(1 - z^2)), z = 0.35"}
+  - {metric: contact_duration, value: 1.2049e-4, source: "pi / omega_d, m_eff = m/2"}
 sweep:
   time.dt: [1.0e-7, 3.0e-7, 1.0e-6, 2.5e-6, 5.0e-6, 1.0e-5]
   time.contact_onset: [true, false]

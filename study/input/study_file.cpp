@@ -18,15 +18,32 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const KeyList study_keys = {"study", "scene", "sweep", "seeds", "classify", "expect"};
+const KeyList study_keys = {"study", "scene", "sweep", "seeds", "classify", "expect", "reference"};
 // The keys of `classify`, and those of an `expect` row besides the swept
 // paths (and `seed` when the study has seeds).
 const KeyList classify_keys = {"from"};
 const KeyList expect_row_keys = {"regime", "source"};
+const KeyList reference_keys = {"metric", "value", "source"};
 
 bool listed(const KeyList& keys, std::string_view key) {
   return std::find(keys.begin(), keys.end(), key) != keys.end();
 }
+
+// One `reference` row: {metric: NAME, value: NUMBER, source: TEXT}; why it
+// is not one, or "" when it is.
+std::string reference_problem(const YAML::Node& row, StudyReference& out) {
+  if (!row.IsMap()) return "expected {metric: NAME, value: NUMBER, source: TEXT}";
+  for (const auto& kv : row)
+    if (!listed(reference_keys, kv.first.Scalar())) return unknown_key_message(kv.first.Scalar(), reference_keys);
+  const YAML::Node metric = row["metric"], value = row["value"], source = row["source"];
+  if (!metric || !metric.IsScalar() || metric.Scalar().empty()) return "a row needs metric: NAME (a metric of the runs)";
+  double v = 0;
+  if (!value || !value.IsScalar() || !YAML::convert<double>::decode(value, v) || !std::isfinite(v) || v == 0)
+    return "a row needs value: a finite, non-zero number (errors are relative to it)";
+  out = {metric.Scalar(), v, source && source.IsScalar() ? source.Scalar() : ""};
+  return "";
+}
+
 
 std::vector<std::string> split_path(const std::string& path) {
   std::vector<std::string> parts;
@@ -58,6 +75,7 @@ class StudyReader {
   int classify_line_ = 0;
   void read_classify(const YAML::Node& classify);
   void read_expect(const YAML::Node& expect);
+  void read_references(const YAML::Node& reference);
   void expand();
   bool set_path(YAML::Node root, const std::string& path, const YAML::Node& value, const YAML::Node& where);
 
@@ -203,6 +221,20 @@ void StudyReader::read_expect(const YAML::Node& expect) {
   }
 }
 
+void StudyReader::read_references(const YAML::Node& reference) {
+  if (!reference) return;
+  if (!reference.IsSequence()) {
+    error(reference, "reference", "expected a list of {metric: NAME, value: NUMBER, source: TEXT}");
+    return;
+  }
+  for (const auto& row : reference) {
+    StudyReference r;
+    const std::string problem = reference_problem(row, r);
+    if (problem.empty()) study_.references.push_back(r);
+    else error(row, "reference", problem);
+  }
+}
+
 // Sets root[a][b]... = value, making mappings on the way. Returns false
 // (and reports at `where`) when a step of the path is not a mapping.
 bool StudyReader::set_path(YAML::Node root, const std::string& path, const YAML::Node& value,
@@ -307,6 +339,7 @@ Study StudyReader::read() {
   read_seeds(root["seeds"]);
   read_classify(root["classify"]);
   read_expect(root["expect"]);
+  read_references(root["reference"]);
   if (errors_.empty()) expand();
   if (!errors_.empty()) throw SceneInputError(errors_);
   return study_;
@@ -338,10 +371,29 @@ std::string case_key(const std::vector<std::pair<std::string, std::string>>& val
 
 Study load_study(const std::string& path) { return StudyReader(path).read(); }
 
+std::vector<StudyReference> study_references(const std::string& spec) {
+  std::vector<StudyReference> out;
+  YAML::Node root;
+  try {
+    root = YAML::Load(spec);
+  } catch (const YAML::Exception&) {
+    return out;
+  }
+  if (!root.IsMap() || !root["reference"] || !root["reference"].IsSequence()) return out;
+  for (const auto& row : root["reference"]) {
+    StudyReference r;
+    if (reference_problem(row, r).empty()) out.push_back(r);
+  }
+  return out;
+}
+
 std::vector<std::string> study_file_keys() {
   std::vector<std::string> keys;
   for (std::string_view k : study_keys) {
-    const KeyList* sub = k == "classify" ? &classify_keys : k == "expect" ? &expect_row_keys : nullptr;
+    const KeyList* sub = k == "classify"    ? &classify_keys
+                         : k == "expect"    ? &expect_row_keys
+                         : k == "reference" ? &reference_keys
+                                            : nullptr;
     if (!sub) {
       keys.emplace_back(k);
       continue;

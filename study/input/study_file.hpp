@@ -52,6 +52,15 @@ struct ExpectedLabel {
   int line = 0;
 };
 
+// An error's reference (a convergence study): the value a run's metric
+// should have, and where the value comes from. The report draws each run's
+// |metric / value - 1| against its wall seconds.
+struct StudyReference {
+  std::string metric;  // a metric of the runs, e.g. restitution
+  double value = 0;
+  std::string source;  // e.g. "exp(-pi z / sqrt(1 - z^2)), z = 0.35"
+};
+
 struct Study {
   std::string name;
   std::string file;
@@ -62,8 +71,13 @@ struct Study {
   // gas.start (or 0 without gas).
   std::optional<double> classify_from;
   std::vector<ExpectedLabel> expect;
+  std::vector<StudyReference> references;
   std::vector<StudyCase> cases;
 };
+
+// The `reference` rows of a stored study file's text (the report reads the
+// spec the database keeps); rows that load_study would refuse are left out.
+std::vector<StudyReference> study_references(const std::string& spec);
 
 // Reads, expands and validates a study file. Throws SceneInputError.
 Study load_study(const std::string& path);
