@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <optional>
 #include <map>
 #include <vector>
 
@@ -25,6 +27,15 @@ std::vector<std::pair<std::string, std::string>> settings_of(const std::string& 
     start = end + 1;
   }
   return out;
+}
+
+// The first setting's value as a number, for ordering (a sweep of words,
+// such as time.integrator, keeps its order as text).
+std::optional<double> numeric(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0') return std::nullopt;
+  return v;
 }
 
 struct Point {
@@ -71,8 +82,10 @@ std::optional<Figure> error_vs_runtime(Database& db, const ReportStudy& study, c
     blocks.plot.clear();
     for (auto& [group, points] : groups) {
       // Along the first setting's values, so the line joins neighbours.
-      std::sort(points.begin(), points.end(),
-                [](const Point* a, const Point* b) { return std::stod(a->value) < std::stod(b->value); });
+      std::sort(points.begin(), points.end(), [](const Point* a, const Point* b) {
+        const auto x = numeric(a->value), y = numeric(b->value);
+        return x && y ? *x < *y : a->value < b->value;
+      });
       std::string rows;
       // A run that hits its reference exactly (error 0) has no place on a log axis.
       for (const Point* p : points)
