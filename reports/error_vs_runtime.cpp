@@ -106,10 +106,8 @@ std::optional<Figure> error_vs_runtime(Database& db, const ReportStudy& study, c
   body += "unset multiplot\n";
   write_file(dir, stem + ".dat", blocks.data);
   write_file(dir, stem + ".gp",
-             fmt::format("# error against run time of study {}, drawn by `gnuplot {}.gp` in this folder.\n"
-                         "# Written by pneumap report; restyle freely. Data: {}.dat, table: {}.csv.\n",
-                         study.name, stem, stem, stem) +
-                 both_terminals(stem, 480 * static_cast<int>(refs.size()), 480, body));
+             figure_script("error against run time of study " + study.name, stem,
+                           stem + ".dat, table: " + stem + ".csv", 480 * static_cast<int>(refs.size()), 480, body));
   Figure f;
   f.stem = stem;
   f.data = stem + ".csv";

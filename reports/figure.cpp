@@ -32,4 +32,12 @@ std::string both_terminals(const std::string& stem, int width, int height, const
       width, height, stem, png_plot, svg_plot);
 }
 
+std::string figure_script(const std::string& what, const std::string& stem, const std::string& data, int width,
+                          int height, const std::string& plot) {
+  return fmt::format("# {}, drawn by `gnuplot {}.gp` in this folder.\n"
+                     "# Written by pneumap report; restyle freely. Data: {}.\n",
+                     what, stem, data) +
+         both_terminals(stem, width, height, plot);
+}
+
 }  // namespace pneumap

@@ -26,6 +26,12 @@ std::string both_terminals(const std::string& stem, int width, int height, const
 std::string both_terminals(const std::string& stem, int width, int height, const std::string& png_plot,
                            const std::string& svg_plot);
 
+// A figure's whole script: the header that says what it draws (`what`, e.g.
+// "stability map of study S"), how to redraw it and where its data is
+// (`data`, e.g. "STEM.dat (blocks named inside)"), then both terminals.
+std::string figure_script(const std::string& what, const std::string& stem, const std::string& data, int width,
+                          int height, const std::string& plot);
+
 // In gnuplot's svg terminal at font size 10, a point of size 1 is a circle
 // of this radius in pixels (0.375 x the font size).
 inline constexpr double svg_point_radius_px = 3.75;

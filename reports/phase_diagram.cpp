@@ -120,10 +120,8 @@ std::optional<Figure> phase_diagram(const ReportStudy& study, bool horizontal, c
       number(a.front() - 0.5 * sa), number(a.back() + 0.5 * sa), number(u.front() - 0.5 * su),
       number(u.back() + 0.5 * su), tics(a), tics(u), blocks.plot);
   write_file(dir, stem + ".gp",
-             fmt::format("# {} phase diagram of study {}, drawn by `gnuplot {}.gp` in this folder.\n"
-                         "# Written by pneumap report; restyle freely. Data: {}.dat (blocks named inside).\n",
-                         orientation, study.name, stem, stem) +
-                 both_terminals(stem, 960, 620, body));
+             figure_script(fmt::format("{} phase diagram of study {}", orientation, study.name), stem,
+                           stem + ".dat (blocks named inside)", 960, 620, body));
 
   Figure f;
   f.stem = stem;

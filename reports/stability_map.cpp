@@ -133,10 +133,8 @@ std::optional<Figure> stability_map(const ReportStudy& study, const std::string&
       gnuplot_quote(fmt::format("{}: stiffness x dt, {} runs", study.name, cases.size())), number(x0), number(x1),
       number(line_lo / 3), number(line_hi * 3), blocks.plot);
   write_file(dir, stem + ".gp",
-             fmt::format("# stability map of study {}, drawn by `gnuplot {}.gp` in this folder.\n"
-                         "# Written by pneumap report; restyle freely. Data: {}.dat (blocks named inside).\n",
-                         study.name, stem, stem) +
-                 both_terminals(stem, 960, 620, body));
+             figure_script("stability map of study " + study.name, stem, stem + ".dat (blocks named inside)", 960,
+                           620, body));
 
   Figure f;
   f.stem = stem;

@@ -103,10 +103,8 @@ std::optional<Figure> time_series(Database& db, const StudyRun& run, const std::
   }
   body += "unset multiplot";
   write_file(dir + "/series", stem + ".gp",
-             fmt::format("# Time series of run {}, drawn by `gnuplot {}.gp` in this folder.\n"
-                         "# Written by pneumap report; restyle freely. Data: {}.dat (blocks named inside).\n",
-                         run.case_key, stem, stem) +
-                 both_terminals(stem, 900, 720, body));
+             figure_script("Time series of run " + run.case_key, stem, stem + ".dat (blocks named inside)", 900, 720,
+                           body));
   Figure f;
   f.folder = "series";
   f.stem = stem;
