@@ -48,24 +48,8 @@ struct BedFigures {
 };
 
 BedFigures fluidised_bed(bool pressure_gradient_force, double length = 1.0, double t0 = 0.2, double t1 = 0.5) {
-  SceneParams s = gas_scene();
-  s.pipe.orientation = Orientation::vertical;
-  s.pipe.length = length;
-  s.pipe.ends = Ends::closed;
-  s.gravity[0] = -9.81;
-  s.gravity[1] = 0;
-  s.gas.velocity = 3.0;
+  SceneParams s = vertical_bed_scene(length, 3.0, 1000, 1.05);
   s.gas.pressure_gradient_force = pressure_gradient_force;
-  s.contact.damping = 0.35;
-  s.contact.friction = 0.3;
-  s.wall = s.contact;
-  s.time.dt = s.time.fluid_dt / std::ceil(s.time.fluid_dt / (stability_figures(s).collision_time / 50));
-  s.particles.init = InitKind::block;
-  s.particles.count = 1000;
-  s.particles.spacing = 1.05;
-  auto start = place_particles(s);
-  s.particles.init = InitKind::list;
-  set_particles(s, start);
   Simulation sim(s, s.particles.list);
   const double d = s.particles.diameter, Vp = std::numbers::pi * d * d * d / 6;
   const double A = s.pipe.diameter * s.pipe.thickness, m = particle_mass(s.particles), g = 9.81;

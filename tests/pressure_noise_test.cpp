@@ -48,26 +48,10 @@ struct Noise {
 // long for 0.1 s, then gas at 2 m/s (2.3 times the minimum fluidisation
 // velocity) lifts them for `gas_time` seconds.
 Noise small_bed(PorosityKernel kernel, int count, double gas_time, int seed) {
-  SceneParams s = gas_scene();
-  s.pipe.orientation = Orientation::vertical;
-  s.pipe.length = 0.3;
-  s.gravity[0] = -9.81;
-  s.gravity[1] = 0;
-  s.gas.velocity = 2.0;
+  SceneParams s = vertical_bed_scene(0.3, 2.0, count, 1.1, seed);
   s.gas.start = 0.1;
   s.gas.porosity = kernel;
   s.gas.pressure_gradient_force = true;
-  s.contact.damping = 0.35;
-  s.contact.friction = 0.3;
-  s.wall = s.contact;
-  s.time.dt = s.time.fluid_dt / std::ceil(s.time.fluid_dt / (stability_figures(s).collision_time / 50));
-  s.particles.init = InitKind::block;
-  s.particles.count = count;
-  s.particles.spacing = 1.1;
-  s.particles.seed = seed;
-  auto start = place_particles(s);
-  s.particles.init = InitKind::list;
-  set_particles(s, start);
   Simulation sim(s, s.particles.list);
   Noise n;
   if (!sim.advance_to(s.gas.start)) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "engine/initial.hpp"
 #include "engine/params.hpp"
 #include "engine/simulation.hpp"
 #include "engine/stability.hpp"
@@ -44,5 +45,32 @@ inline void set_particles(SceneParams& s, std::vector<ParticleInit> ps) {
 }
 
 inline double radius(const SceneParams& s) { return 0.5 * s.particles.diameter; }
+
+// `count` particles placed as a block (spacing in diameters) in a closed
+// vertical gas pipe of `length` at inlet `velocity`, Table 1's damping and
+// friction, dt a 50th of the collision time fitted into fluid_dt; the
+// particles come as a list, so the caller's scene places nothing itself.
+inline SceneParams vertical_bed_scene(double length, double velocity, int count, double spacing,
+                                      std::uint64_t seed = 1) {
+  SceneParams s = gas_scene();
+  s.pipe.orientation = Orientation::vertical;
+  s.pipe.length = length;
+  s.pipe.ends = Ends::closed;
+  s.gravity[0] = -9.81;
+  s.gravity[1] = 0;
+  s.gas.velocity = velocity;
+  s.contact.damping = 0.35;
+  s.contact.friction = 0.3;
+  s.wall = s.contact;
+  s.time.dt = s.time.fluid_dt / std::ceil(s.time.fluid_dt / (stability_figures(s).collision_time / 50));
+  s.particles.init = InitKind::block;
+  s.particles.count = count;
+  s.particles.spacing = spacing;
+  s.particles.seed = seed;
+  const auto start = place_particles(s);
+  s.particles.init = InitKind::list;
+  set_particles(s, start);
+  return s;
+}
 
 }  // namespace pneumap::test
