@@ -66,15 +66,17 @@ struct HertzMindlin {
     c.K = 4.0 / 3.0 * c.e_star * std::sqrt(p.r_eff);
     c.kt0 = 8.0 * g_star * std::sqrt(p.r_eff);
     if constexpr (LocalDamping) {
-      // eta = zeta 2 sqrt(m_eff dF/d delta) = zeta 2 sqrt(3/2 m_eff K) delta^(1/4),
-      // and with kt in place of dF/d delta for the tangential dashpot.
-      double zeta = law.damping;
-      if (law.damping_is == DampingIs::restitution) zeta = hertz_damping_ratio(law.damping);
-      c.cn = 2.0 * zeta * std::sqrt(1.5 * p.m_eff * c.K);
-      c.ct = 2.0 * zeta * std::sqrt(p.m_eff * c.kt0);
       if (law.damping_is == DampingIs::tsuji) {
+        // Tsuji: eta = alpha sqrt(m K) delta^(1/4), and kt0 in place of K.
         c.cn = law.damping * std::sqrt(p.particle_mass * c.K);
         c.ct = law.damping * std::sqrt(p.particle_mass * c.kt0);
+      } else {
+        // eta = zeta 2 sqrt(m_eff dF/d delta) = zeta 2 sqrt(3/2 m_eff K) delta^(1/4),
+        // and with kt in place of dF/d delta for the tangential dashpot.
+        const double zeta =
+            law.damping_is == DampingIs::restitution ? hertz_damping_ratio(law.damping) : law.damping;
+        c.cn = 2.0 * zeta * std::sqrt(1.5 * p.m_eff * c.K);
+        c.ct = 2.0 * zeta * std::sqrt(p.m_eff * c.kt0);
       }
     } else {
       c.cn = c.ct = law.damping;  // damping_is: coefficient
