@@ -92,6 +92,9 @@ struct TimeParams {
   double duration = 2.0;     // s
   double dt = 0;             // s, DEM step (auto already resolved)
   bool dt_was_auto = true;   // for reporting only
+  // dt: auto = the collision time / steps_per_collision (or the critical
+  // dt if that is smaller); engine/stability.hpp says where 50 comes from.
+  double steps_per_collision = 50.0;
   double fluid_dt = 1.0e-4;  // s, the fluid step when fixed
   // fluid_dt: auto: each fluid step is the whole number of DEM steps that
   // brings the gas CFL nearest fluid_cfl from below (Simulation::adaptive_fluid_substeps).

@@ -88,7 +88,7 @@ StabilityFigures stability_figures(const SceneParams& s) {
   f.critical_dt = lowest->dt;
   f.limiting_mode = lowest->mode;
   f.limiting_collision_time = lowest->tc;
-  f.recommended_dt = std::min(f.collision_time / steps_per_collision_auto, f.critical_dt);
+  f.recommended_dt = std::min(f.collision_time / s.time.steps_per_collision, f.critical_dt);
   f.dt = s.time.dt;
   f.dt_over_collision_time = f.dt / f.collision_time;
   return f;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/stability.hpp"
+
 #include <cmath>
 #include <string>
 
@@ -78,6 +80,19 @@ TEST_F(SceneFile, FluidDtAutoKeys) {
   EXPECT_EQ(error_on(base + "  fluid_dt: auto\n  fluid_cfl: 2.0\n", "time.fluid_cfl").line, 5);
   EXPECT_EQ(error_on(base + "  fluid_dt: soon\n", "time.fluid_dt").line, 4);
   EXPECT_DOUBLE_EQ(load(base + "  fluid_dt: auto\n  fluid_cfl: 0.8\n").time.fluid_cfl, 0.8);
+}
+
+// dt: auto takes the collision time over time.steps_per_collision.
+TEST_F(SceneFile, StepsPerCollisionSetsDtAuto) {
+  const std::string base = "particles: {count: 10}\ntime:\n  duration: 0.1\n";
+  const SceneParams fifty = load(base);
+  const SceneParams two_hundred = load(base + "  steps_per_collision: 200\n");
+  const double tc = stability_figures(fifty).collision_time;
+  EXPECT_NEAR(fifty.time.dt, tc / 50, 1e-3 * tc / 50);  // within the shortening that divides output.every
+  EXPECT_NEAR(two_hundred.time.dt, tc / 200, 1e-3 * tc / 200);
+  EXPECT_NE(check_report("scene.yaml", two_hundred).find("collision time / 200"), std::string::npos);
+  EXPECT_EQ(error_on(base + "  dt: 1.0e-6\n  steps_per_collision: 20\n", "time.steps_per_collision").line, 5);
+  EXPECT_EQ(error_on(base + "  steps_per_collision: 0.5\n", "time.steps_per_collision").line, 4);
 }
 
 }  // namespace

@@ -29,9 +29,9 @@ std::string contact_line(std::string_view which, const ContactLaw& law, const Co
 // Why dt is what it is, for the "chosen dt" line.
 std::string dt_reason(const SceneParams& s, const StabilityFigures& f) {
   if (!s.time.dt_was_auto) return "from the scene";
-  std::string why = f.recommended_dt < f.collision_time / steps_per_collision_auto
+  std::string why = f.recommended_dt < f.collision_time / s.time.steps_per_collision
                         ? "auto: critical dt"
-                        : fmt::format("auto: collision time / {}", steps_per_collision_auto);
+                        : fmt::format("auto: collision time / {} (time.steps_per_collision)", num(s.time.steps_per_collision));
   if (std::abs(s.time.dt - f.recommended_dt) > 1e-12 * f.recommended_dt)
     why += s.gas.enabled && !s.time.fluid_dt_auto ? ", shortened to divide fluid dt" : ", shortened to divide output.every";
   return why;

@@ -22,7 +22,7 @@ const KeyList linear_only_keys = {"stiffness", "tangential_stiffness"};
 const KeyList hertz_only_keys = {"youngs_modulus", "poisson_ratio", "reference_speed"};
 const KeyList gas_keys = {"density", "viscosity", "velocity", "start", "cell", "drag", "porosity",
                           "pressure_gradient_force", "tolerance", "max_iterations"};
-const KeyList time_keys = {"duration", "dt", "fluid_dt", "fluid_cfl", "integrator", "contact_onset"};
+const KeyList time_keys = {"duration", "dt", "steps_per_collision", "fluid_dt", "fluid_cfl", "integrator", "contact_onset"};
 const KeyList output_keys = {"every", "frames", "gas", "vtk"};
 
 // The blocks of the root and the keys each may hold, for scene_file_keys():
@@ -189,7 +189,17 @@ std::optional<double> SceneReader::read_time(const Section& time, SceneParams& s
   }
   read_choice(time, "integrator", integrator_names, t.integrator);
   read(time, "contact_onset", t.contact_onset);
-  return read_auto(time, "dt", Range::positive);
+  const std::optional<double> dt = read_auto(time, "dt", Range::positive);
+  // The number of steps per collision is what dt: auto is made from.
+  if (read(time, "steps_per_collision", t.steps_per_collision, Range::positive)) {
+    if (dt)
+      error(time.key_node("steps_per_collision"), "time.steps_per_collision",
+            "steps_per_collision sets dt: auto; this scene gives dt in seconds");
+    else if (t.steps_per_collision < 1)
+      error(*time.find("steps_per_collision"), "time.steps_per_collision",
+            fmt::format("must be at least 1 (a step longer than the collision), got {}", num(t.steps_per_collision)));
+  }
+  return dt;
 }
 
 void SceneReader::read_output(const Section& output, SceneParams& s) {
