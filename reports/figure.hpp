@@ -4,6 +4,7 @@
 // with `gnuplot STEM.gp` there.
 
 #include <string>
+#include <vector>
 
 namespace pneumap {
 
@@ -13,6 +14,8 @@ struct Figure {
   std::string title;
   std::string caption;  // a sentence for index.html
   std::string data;     // its data, relative to `folder` (a file or a folder)
+  // A table shown under the figure: a header row, then the rows; none when empty.
+  std::vector<std::vector<std::string>> table;
 };
 
 // Writes `text` to DIR/NAME; throws std::runtime_error when it cannot.

@@ -47,8 +47,15 @@ std::string figure_html(const std::string& study_dir, const Figure& f, bool thum
     return fmt::format("<figure class=\"thumb\"><a href=\"{0}.svg\"><img src=\"{0}.png\" alt=\"{1}\"></a>"
                        "<figcaption>{1}<br>{2}</figcaption></figure>\n",
                        html(base), html(f.title), links);
-  return fmt::format("<figure><h3>{}</h3><img src=\"{}.svg\" alt=\"{}\"><figcaption>{} {}</figcaption></figure>\n",
-                     html(f.title), html(base), html(f.title), html(f.caption), links);
+  std::string table;
+  for (std::size_t r = 0; r < f.table.size(); ++r) {
+    table += "<tr>";
+    for (const std::string& cell : f.table[r]) table += (r == 0 ? "<th>" : "<td>") + html(cell) + (r == 0 ? "</th>" : "</td>");
+    table += "</tr>\n";
+  }
+  if (!table.empty()) table = "<table>\n" + table + "</table>\n";
+  return fmt::format("<figure><h3>{}</h3><img src=\"{}.svg\" alt=\"{}\"><figcaption>{} {}</figcaption>{}</figure>\n",
+                     html(f.title), html(base), html(f.title), html(f.caption), links, table);
 }
 
 const char* style_sheet =
@@ -73,6 +80,7 @@ ReportSummary write_report(const ReportOptions& opt) {
                                        "frames): `pneumap run` on it upgrades it in place",
                                        opt.db_path, v, Database::schema_version_current));
 
+  const std::vector<PeerPoint> peers = opt.peers.empty() ? std::vector<PeerPoint>{} : read_peers(opt.peers);
   std::vector<StudyRecord> studies = db.studies();
   if (studies.empty()) throw ReportInputError(opt.db_path + ": the database holds no study (run one with pneumap run)");
   if (!opt.study.empty()) {
@@ -118,7 +126,7 @@ ReportSummary write_report(const ReportOptions& opt) {
     for (bool horizontal : {true, false})
       if (auto f = phase_diagram(study, horizontal, dir)) draw(*f, main_figures);
     if (auto f = stability_map(study, dir)) draw(*f, main_figures);
-    if (auto f = error_vs_runtime(db, study, rec.spec, dir)) draw(*f, main_figures);
+    if (auto f = error_vs_runtime(db, study, rec.spec, dir, peers)) draw(*f, main_figures);
     for (bool horizontal : {true, false})
       if (auto f = snapshot_panels(db, study, horizontal, dir)) draw(*f, main_figures);
     std::map<std::int64_t, std::string> series_of;

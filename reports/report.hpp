@@ -22,6 +22,9 @@ struct ReportInputError : std::runtime_error {
 struct ReportOptions {
   std::string db_path, out_dir;
   std::string study;  // "" = every study
+  // Other codes' runs of a convergence study's scene, drawn on its error
+  // against run time (reports/error_vs_runtime.hpp); "" = none.
+  std::string peers;
 };
 
 struct ReportSummary {

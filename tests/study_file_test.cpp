@@ -169,6 +169,48 @@ namespace {
 
 // The studies shipped in studies/ load and validate, and the paper's carry
 // the paper's expected labels (docs/reference/paper-regimes.csv).
+// A convergence study: the base case, then each axis alone; a value the
+// base already has is the base case, not a second one.
+TEST_F(StudyFile, OneAtATimeVariesEachAxisAloneFromTheBase) {
+  const Study s = load_study(write("cv.yaml",
+                                   "study: cv\nscene: scenes/base.yaml\nsweep_mode: one_at_a_time\n"
+                                   "sweep:\n  time.duration: [0.01, 0.02]\n  particles.count: [10, 30]\n"
+                                   "seeds: [1, 2]\n"));
+  std::vector<std::string> keys;
+  for (const StudyCase& c : s.cases) keys.push_back(c.key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"seed=1", "seed=2", "time.duration=0.02;seed=1",
+                                            "time.duration=0.02;seed=2", "particles.count=10;seed=1",
+                                            "particles.count=10;seed=2", "particles.count=30;seed=1",
+                                            "particles.count=30;seed=2"}));
+  EXPECT_EQ(s.cases[0].scene.particles.count, 20);
+  EXPECT_DOUBLE_EQ(s.cases[2].scene.time.duration, 0.02);
+  EXPECT_EQ(s.cases[2].scene.particles.count, 20);  // the other axis stays at the base
+  EXPECT_EQ(s.cases[4].scene.particles.count, 10);
+  EXPECT_DOUBLE_EQ(s.cases[4].scene.time.duration, 0.01);
+  EXPECT_EQ(study_sweep_mode(s.spec), SweepMode::one_at_a_time);
+  EXPECT_EQ(study_swept_paths(s.spec), (std::vector<std::string>{"time.duration", "particles.count"}));
+}
+
+TEST_F(StudyFile, FinestReferencesNeedOneAtATime) {
+  const std::string head = "study: cv\nscene: scenes/base.yaml\nsweep:\n  time.duration: [0.01, 0.02]\n";
+  const auto grid = errors_of(head + "reference:\n  - {metric: suspended_share, value: finest}\n");
+  ASSERT_EQ(grid.size(), 1u);
+  EXPECT_EQ(grid[0].key, "reference");
+  EXPECT_EQ(grid[0].line, 6);  // the row
+  EXPECT_NE(grid[0].message.find("one_at_a_time"), std::string::npos) << grid[0].message;
+  const auto label = errors_of(head + "sweep_mode: one_at_a_time\nreference:\n  - {metric: regime, value: 1}\n");
+  ASSERT_EQ(label.size(), 1u);
+  EXPECT_NE(label[0].message.find("finest"), std::string::npos) << label[0].message;
+  const auto mode = errors_of(head + "sweep_mode: each\n");
+  ASSERT_EQ(mode.size(), 1u);
+  EXPECT_EQ(mode[0].key, "sweep_mode");
+  EXPECT_EQ(mode[0].line, 5);
+  const Study s = load_study(write("ok.yaml", head + "sweep_mode: one_at_a_time\nreference:\n"
+                                                     "  - {metric: regime, value: finest}\n"));
+  ASSERT_EQ(s.references.size(), 1u);
+  EXPECT_TRUE(s.references[0].finest);
+}
+
 TEST(ShippedStudies, LoadWithThePapersExpectations) {
   const Study quick = load_study(PNEUMAP_SOURCE_DIR "/studies/quick.yaml");
   EXPECT_EQ(quick.cases.size(), 4u);

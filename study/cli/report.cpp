@@ -16,6 +16,9 @@ void add_report(CLI::App& app, Action& action) {
   report->add_option("--db", opt->db_path, "the result database")->required();
   report->add_option("--out", opt->out_dir, "output folder (index.html and a folder per study)")->required();
   report->add_option("--study", opt->study, "only this study (default: every study in the database)");
+  report->add_option("--peers", opt->peers,
+                     "a table of other codes' runs (code,setting,value,reference,error,wall_seconds) to draw on the "
+                     "error-against-run-time figures");
   report->callback([opt, &action] {
     action = [opt] {
       const ReportSummary r = write_report(*opt);

@@ -18,7 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const KeyList study_keys = {"study", "scene", "sweep", "seeds", "classify", "expect", "reference"};
+const KeyList study_keys = {"study", "scene", "sweep", "sweep_mode", "seeds", "classify", "expect", "reference"};
 // The keys of `classify`, and those of an `expect` row besides the swept
 // paths (and `seed` when the study has seeds).
 const KeyList classify_keys = {"from"};
@@ -37,10 +37,19 @@ std::string reference_problem(const YAML::Node& row, StudyReference& out) {
     if (!listed(reference_keys, kv.first.Scalar())) return unknown_key_message(kv.first.Scalar(), reference_keys);
   const YAML::Node metric = row["metric"], value = row["value"], source = row["source"];
   if (!metric || !metric.IsScalar() || metric.Scalar().empty()) return "a row needs metric: NAME (a metric of the runs)";
+  out = StudyReference{};
+  out.metric = metric.Scalar();
+  out.source = source && source.IsScalar() ? source.Scalar() : "";
+  const std::string word = value && value.IsScalar() ? value.Scalar() : "";
+  if (metric.Scalar() == "regime" && word != "finest") return "the label (metric: regime) has value: finest only";
+  if (word == "finest" || word == "indicator") {
+    (word == "finest" ? out.finest : out.indicator) = true;
+    return "";
+  }
   double v = 0;
   if (!value || !value.IsScalar() || !YAML::convert<double>::decode(value, v) || !std::isfinite(v) || v == 0)
-    return "a row needs value: a finite, non-zero number (errors are relative to it)";
-  out = {metric.Scalar(), v, source && source.IsScalar() ? source.Scalar() : ""};
+    return "a row needs value: a finite, non-zero number (errors are relative to it), finest or indicator";
+  out.value = v;
   return "";
 }
 
@@ -71,12 +80,16 @@ class StudyReader {
   }
   void read_base_scene(const YAML::Node& scene);
   void read_sweep(const YAML::Node& sweep);
+  void read_sweep_mode(const YAML::Node& mode);
   void read_seeds(const YAML::Node& seeds);
   int classify_line_ = 0;
   void read_classify(const YAML::Node& classify);
   void read_expect(const YAML::Node& expect);
   void read_references(const YAML::Node& reference);
   void expand();
+  bool add_case(const std::vector<std::pair<std::size_t, std::size_t>>& assignment, std::uint64_t seed,
+                std::set<std::string>& reported);
+  bool base_has(const std::string& path, const YAML::Node& value) const;
   bool set_path(YAML::Node root, const std::string& path, const YAML::Node& value, const YAML::Node& where);
 
   std::string path_;
@@ -165,6 +178,14 @@ void StudyReader::read_seeds(const YAML::Node& seeds) {
     if (a.path == "particles.seed") error(a.node, "sweep.particles.seed", "give seeds or sweep particles.seed, not both");
 }
 
+void StudyReader::read_sweep_mode(const YAML::Node& mode) {
+  if (!mode) return;
+  const std::string m = mode.IsScalar() ? mode.Scalar() : "";
+  if (m == "grid") study_.sweep_mode = SweepMode::grid;
+  else if (m == "one_at_a_time") study_.sweep_mode = SweepMode::one_at_a_time;
+  else error(mode, "sweep_mode", fmt::format("expected grid or one_at_a_time, got {}", m.empty() ? "a non-scalar" : m));
+}
+
 void StudyReader::read_classify(const YAML::Node& classify) {
   if (!classify) return;
   if (!classify.IsMap()) {
@@ -229,7 +250,10 @@ void StudyReader::read_references(const YAML::Node& reference) {
   }
   for (const auto& row : reference) {
     StudyReference r;
-    const std::string problem = reference_problem(row, r);
+    std::string problem = reference_problem(row, r);
+    if (problem.empty() && r.finest && study_.sweep_mode != SweepMode::one_at_a_time)
+      problem = "value: finest is the base case of a study with sweep_mode: one_at_a_time (its base scene the finest "
+                "settings); this study's cases are a grid";
     if (problem.empty()) study_.references.push_back(r);
     else error(row, "reference", problem);
   }
@@ -258,65 +282,99 @@ bool StudyReader::set_path(YAML::Node root, const std::string& path, const YAML:
   return true;
 }
 
-void StudyReader::expand() {
-  std::vector<std::size_t> index(axes_.size(), 0);
-  const std::vector<std::uint64_t> seeds = study_.seeds.empty() ? std::vector<std::uint64_t>{0} : study_.seeds;
-  std::set<std::string> reported;
-  for (bool more = true; more;) {
-    for (const std::uint64_t seed : seeds) {
-      StudyCase c;
-      c.seeded = !study_.seeds.empty();
-      c.seed = seed;
-      c.scene_yaml = YAML::Clone(base_);
-      bool ok = true;
-      for (std::size_t a = 0; a < axes_.size(); ++a) {
-        const YAML::Node& v = axes_[a].values[index[a]];
-        c.values.emplace_back(axes_[a].path, value_text(v));
-        ok = set_path(c.scene_yaml, axes_[a].path, v, axes_[a].node) && ok;
-      }
-      if (c.seeded) {
-        YAML::Node s(seed);
-        ok = set_path(c.scene_yaml, "particles.seed", s, YAML::Node()) && ok;
-      }
-      c.key = case_key(c.values, c.seeded, c.seed);
-      if (!ok) return;
-      try {
-        c.scene = scene_from_yaml(c.scene_yaml, base_file_, base_dir_);
-      } catch (const SceneInputError& e) {
-        for (InputError err : e.errors) {
-          // A problem of a swept value is the study file's, at the value.
-          for (std::size_t a = 0; a < axes_.size(); ++a) {
-            const std::string& p = axes_[a].path;
-            if (err.key == p || err.key.rfind(p + ".", 0) == 0) {
-              err.file = path_;
-              err.line = line_of(axes_[a].values[index[a]]);
-              err.key = "sweep." + p;
-              err.message += fmt::format(" (case {})", c.key);
-            }
-          }
-          if (reported.insert(err.format()).second) errors_.push_back(err);
+// Whether the base scene already gives `value` at `path` (a one_at_a_time
+// axis value that is the base's own is the base case, not a case of its own).
+bool StudyReader::base_has(const std::string& path, const YAML::Node& value) const {
+  YAML::Node node;
+  node.reset(base_);
+  for (const std::string& part : split_path(path)) {
+    if (!node.IsMap()) return false;
+    YAML::Node child = node[part];
+    if (!child.IsDefined()) return false;
+    node.reset(child);
+  }
+  return node.IsScalar() && value.IsScalar() && value_text(node) == value_text(value);
+}
+
+// One case: the base scene with axis a set to its value v for each (a, v);
+// false when a swept path cannot be set (reported once, no case after it).
+bool StudyReader::add_case(const std::vector<std::pair<std::size_t, std::size_t>>& assignment, std::uint64_t seed,
+                           std::set<std::string>& reported) {
+  StudyCase c;
+  c.seeded = !study_.seeds.empty();
+  c.seed = seed;
+  c.scene_yaml = YAML::Clone(base_);
+  bool ok = true;
+  for (const auto& [a, k] : assignment) {
+    const YAML::Node& v = axes_[a].values[k];
+    c.values.emplace_back(axes_[a].path, value_text(v));
+    ok = set_path(c.scene_yaml, axes_[a].path, v, axes_[a].node) && ok;
+  }
+  if (c.seeded) {
+    YAML::Node s(seed);
+    ok = set_path(c.scene_yaml, "particles.seed", s, YAML::Node()) && ok;
+  }
+  c.key = case_key(c.values, c.seeded, c.seed);
+  if (!ok) return false;
+  try {
+    c.scene = scene_from_yaml(c.scene_yaml, base_file_, base_dir_);
+  } catch (const SceneInputError& e) {
+    for (InputError err : e.errors) {
+      // A problem of a swept value is the study file's, at the value.
+      for (const auto& [a, k] : assignment) {
+        const std::string& p = axes_[a].path;
+        if (err.key == p || err.key.rfind(p + ".", 0) == 0) {
+          err.file = path_;
+          err.line = line_of(axes_[a].values[k]);
+          err.key = "sweep." + p;
+          err.message += fmt::format(" (case {})", c.key);
         }
       }
-      // A window after the end holds no frame to classify.
-      if (study_.classify_from && errors_.empty() && *study_.classify_from >= c.scene.time.duration) {
-        const InputError err{path_, classify_line_, "classify.from",
-                             fmt::format("{:g} s is not before the end of the run (time.duration {:g} s): no frame "
-                                         "would be classified",
-                                         *study_.classify_from, c.scene.time.duration)};
-        if (reported.insert(err.format()).second) errors_.push_back(err);
-      }
-      study_.cases.push_back(std::move(c));
-    }
-    // The next combination, the last axis fastest.
-    more = false;
-    for (std::size_t a = axes_.size(); a-- > 0;) {
-      if (++index[a] < axes_[a].values.size()) {
-        more = true;
-        break;
-      }
-      index[a] = 0;
+      if (reported.insert(err.format()).second) errors_.push_back(err);
     }
   }
+  // A window after the end holds no frame to classify.
+  if (study_.classify_from && errors_.empty() && *study_.classify_from >= c.scene.time.duration) {
+    const InputError err{path_, classify_line_, "classify.from",
+                         fmt::format("{:g} s is not before the end of the run (time.duration {:g} s): no frame "
+                                     "would be classified",
+                                     *study_.classify_from, c.scene.time.duration)};
+    if (reported.insert(err.format()).second) errors_.push_back(err);
+  }
+  study_.cases.push_back(std::move(c));
+  return true;
+}
+
+void StudyReader::expand() {
+  // Each case as its (axis, value) assignments.
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> assignments;
+  if (study_.sweep_mode == SweepMode::one_at_a_time) {
+    assignments.push_back({});  // the base: the finest settings of a convergence study
+    for (std::size_t a = 0; a < axes_.size(); ++a)
+      for (std::size_t k = 0; k < axes_[a].values.size(); ++k)
+        if (!base_has(axes_[a].path, axes_[a].values[k])) assignments.push_back({{a, k}});
+  } else {
+    std::vector<std::size_t> index(axes_.size(), 0);
+    for (bool more = true; more;) {
+      std::vector<std::pair<std::size_t, std::size_t>> combination;
+      for (std::size_t a = 0; a < axes_.size(); ++a) combination.emplace_back(a, index[a]);
+      assignments.push_back(std::move(combination));
+      // The next combination, the last axis fastest.
+      more = false;
+      for (std::size_t a = axes_.size(); a-- > 0;) {
+        if (++index[a] < axes_[a].values.size()) {
+          more = true;
+          break;
+        }
+        index[a] = 0;
+      }
+    }
+  }
+  const std::vector<std::uint64_t> seeds = study_.seeds.empty() ? std::vector<std::uint64_t>{0} : study_.seeds;
+  std::set<std::string> reported;
+  for (const auto& assignment : assignments)
+    for (const std::uint64_t seed : seeds)
+      if (!add_case(assignment, seed, reported)) return;
 }
 
 Study StudyReader::read() {
@@ -336,6 +394,7 @@ Study StudyReader::read() {
     study_.name = root["study"].Scalar();
   read_base_scene(root["scene"]);
   read_sweep(root["sweep"]);
+  read_sweep_mode(root["sweep_mode"]);
   read_seeds(root["seeds"]);
   read_classify(root["classify"]);
   read_expect(root["expect"]);
@@ -385,6 +444,28 @@ std::vector<StudyReference> study_references(const std::string& spec) {
     if (reference_problem(row, r).empty()) out.push_back(r);
   }
   return out;
+}
+
+std::vector<std::string> study_swept_paths(const std::string& spec) {
+  std::vector<std::string> out;
+  try {
+    const YAML::Node root = YAML::Load(spec);
+    if (root.IsMap() && root["sweep"] && root["sweep"].IsMap())
+      for (const auto& kv : root["sweep"]) out.push_back(kv.first.Scalar());
+  } catch (const YAML::Exception&) {
+  }
+  return out;
+}
+
+SweepMode study_sweep_mode(const std::string& spec) {
+  try {
+    const YAML::Node root = YAML::Load(spec);
+    if (root.IsMap() && root["sweep_mode"] && root["sweep_mode"].IsScalar() &&
+        root["sweep_mode"].Scalar() == "one_at_a_time")
+      return SweepMode::one_at_a_time;
+  } catch (const YAML::Exception&) {
+  }
+  return SweepMode::grid;
 }
 
 std::vector<std::string> study_file_keys() {

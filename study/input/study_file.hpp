@@ -15,7 +15,9 @@
 //     - {gas.velocity: 10, particles.loading: 0.08, regime: stratified}
 //
 // The cases are the Cartesian product of the sweep (the axes in the order
-// the file gives them, the last varying fastest), repeated for each seed.
+// the file gives them, the last varying fastest), repeated for each seed;
+// or, with sweep_mode: one_at_a_time (a convergence study), the base scene
+// and then each axis's values on their own, the others left at the base.
 // Every case is validated as a scene before any case runs: errors name the
 // study file, the line and the key (a swept path that is not a scene key,
 // a value of the wrong type, a base scene that does not exist), or the
@@ -56,16 +58,25 @@ struct ExpectedLabel {
 // should have, and where the value comes from. The report draws each run's
 // |metric / value - 1| against its wall seconds.
 struct StudyReference {
-  std::string metric;  // a metric of the runs, e.g. restitution
+  std::string metric;  // a metric of the runs, e.g. restitution, or `regime` (the label)
   double value = 0;
+  // value: finest: the reference is the base case's run (the finest
+  // settings of a one_at_a_time study), averaged over its seeds.
+  bool finest = false;
+  // value: indicator: no reference; the metric is itself an error
+  // indicator (pressure_noise_ratio, max_overlap_ratio), drawn as it is.
+  bool indicator = false;
   std::string source;  // e.g. "exp(-pi z / sqrt(1 - z^2)), z = 0.35"
 };
+
+enum class SweepMode { grid, one_at_a_time };
 
 struct Study {
   std::string name;
   std::string file;
   std::string spec;  // the study file's text, as stored with the study
   std::vector<std::string> swept_paths;
+  SweepMode sweep_mode = SweepMode::grid;
   std::vector<std::uint64_t> seeds;
   // Classify each case's frames from this time (s); none: from the case's
   // gas.start (or 0 without gas).
@@ -78,6 +89,12 @@ struct Study {
 // The `reference` rows of a stored study file's text (the report reads the
 // spec the database keeps); rows that load_study would refuse are left out.
 std::vector<StudyReference> study_references(const std::string& spec);
+
+// The swept paths of a stored study file's text, in its order.
+std::vector<std::string> study_swept_paths(const std::string& spec);
+
+// The sweep_mode of a stored study file's text (grid when absent or unreadable).
+SweepMode study_sweep_mode(const std::string& spec);
 
 // Reads, expands and validates a study file. Throws SceneInputError.
 Study load_study(const std::string& path);
