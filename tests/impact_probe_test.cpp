@@ -64,6 +64,52 @@ TEST_F(SceneFile, ImpactProbeMeasuresTheWallsRestitution) {
   EXPECT_NEAR(m.at("restitution"), 0.5, 0.005);
 }
 
+// An oblique impact that slides throughout (tangential approach 3 m/s,
+// above 7/2 mu (1 + e) = 1.37 times the normal 1 m/s at mu 0.3): the
+// tangential over the normal change of velocity is mu, Coulomb's law
+// integrated over the impact. At dt = tc/1700 the first-order error is
+// about 0.1 %: 0.5 % holds for each mu, and a friction law that did not
+// scale with the normal force, or stuck, would miss.
+TEST_F(SceneFile, ImpactProbeMeasuresTheSlidingImpulse) {
+  for (const double mu : {0.1, 0.3}) {
+    const SceneParams s = load(
+        "pipe: {orientation: horizontal, length: 0.2, diameter: 0.04, ends: closed}\n"
+        "gravity: 0\n"
+        "particles:\n  init: list\n  list:\n    - [0.05, 0.0015, 3.0, -1.0, 0]\n"
+        "contact: {friction: " + std::to_string(mu) + "}\n"
+        "time: {duration: 0.002, dt: 1.0e-7}\n"
+        "output: {every: 0.001, frames: false}\n");
+    const auto m = run_metrics(s, (folder_ / ("oblique-" + std::to_string(mu))).string());
+    ASSERT_TRUE(m.count("impulse_ratio"));
+    EXPECT_NEAR(m.at("impulse_ratio"), mu, 0.005 * mu);
+  }
+  // Head-on: no tangential change to measure, no impulse_ratio.
+  const SceneParams head_on = load(
+      "pipe: {orientation: horizontal, length: 0.2, diameter: 0.04, ends: closed}\ngravity: 0\n"
+      "particles:\n  init: list\n  list:\n    - [0.05, 0.0015, 0, -1.0, 0]\n"
+      "time: {duration: 0.002, dt: 1.0e-6}\noutput: {every: 0.001, frames: false}\n");
+  EXPECT_EQ(run_metrics(head_on, (folder_ / "normal").string()).count("impulse_ratio"), 0u);
+}
+
+// One particle in an upward stream (the scene of
+// studies/convergence-terminal-slip.yaml): the slip probe's terminal_slip
+// is Di Felice's balance m g = beta(slip) slip at the particle's own
+// porosity, 7.65868 m/s (bisection, tests/drag_law_test.cpp). The particle
+// starts near it; its wake in the gas it samples is 0.1 % at this gas
+// step, so 0.5 % holds; without drag, or with the slip's sign reversed, it
+// is off by the whole slip.
+TEST_F(SceneFile, SlipProbeMeasuresTheTerminalSlip) {
+  const SceneParams s = load(
+      "pipe: {orientation: vertical, length: 0.4, diameter: 0.04, ends: periodic}\n"
+      "particles:\n  init: list\n  list:\n    - [0.2, 0.02, 4.3, 0, 0]\n"
+      "gas: {velocity: 12.0, start: 0.0, cell: 0.01, pressure_gradient_force: false}\n"
+      "time: {duration: 1.6, fluid_dt: 5.0e-4}\n"
+      "output: {every: 0.01, frames: false, gas: false}\n");
+  const auto m = run_metrics(s, (folder_ / "slip").string());
+  ASSERT_TRUE(m.count("terminal_slip"));
+  EXPECT_NEAR(m.at("terminal_slip"), 7.65868, 0.005 * 7.65868);
+}
+
 // No impact in the run, or more particles: no such metrics (a figure that
 // is not there is not written as if it were).
 TEST_F(SceneFile, ImpactProbeOnlyWhereThereIsOneImpact) {

@@ -22,6 +22,7 @@ ImpactProbe::Contact ImpactProbe::measure(const Simulation& sim) const {
     c.ny = dy / r;
     c.gap = r - 2 * R;
     c.approach = -((p[1].vx - p[0].vx) * c.nx + (p[1].vy - p[0].vy) * c.ny);
+    c.tangential = -((p[1].vx - p[0].vx) * -c.ny + (p[1].vy - p[0].vy) * c.nx);
     return c;
   }
   // One particle: the nearest wall (the end walls too while the ends are closed).
@@ -37,6 +38,7 @@ ImpactProbe::Contact ImpactProbe::measure(const Simulation& sim) const {
   c.nx = nearest->nx;
   c.ny = nearest->ny;
   c.approach = p[0].vx * c.nx + p[0].vy * c.ny;
+  c.tangential = p[0].vx * -c.ny + p[0].vy * c.nx;
   return c;
 }
 
@@ -48,10 +50,12 @@ void ImpactProbe::observe(const Simulation& sim) {
   if (awaiting_separation_) {
     // One step after release: the rebound speed, along the normal the contact had.
     separation_speed_ = -now.approach;
+    tangential_after_ = now.tangential;
     awaiting_separation_ = false;
   } else if (t_touch_ < 0 && last_.gap >= 0 && now.gap < 0) {
     t_touch_ = crossing();
     approach_speed_ = last_.approach;
+    tangential_before_ = last_.tangential;
   } else if (t_touch_ >= 0 && last_.gap < 0 && now.gap >= 0) {
     t_release_ = crossing();
     awaiting_separation_ = true;
@@ -62,7 +66,13 @@ void ImpactProbe::observe(const Simulation& sim) {
 
 std::vector<std::pair<std::string, double>> ImpactProbe::metrics() const {
   if (t_release_ < 0 || awaiting_separation_ || approach_speed_ <= 0) return {};
-  return {{"restitution", separation_speed_ / approach_speed_}, {"contact_duration", t_release_ - t_touch_}};
+  std::vector<std::pair<std::string, double>> out = {{"restitution", separation_speed_ / approach_speed_},
+                                                     {"contact_duration", t_release_ - t_touch_}};
+  // Oblique: the tangential over the normal change of the centres' velocity.
+  if (std::abs(tangential_before_) > 1e-9 * approach_speed_)
+    out.emplace_back("impulse_ratio",
+                     std::abs(tangential_before_ - tangential_after_) / (approach_speed_ + separation_speed_));
+  return out;
 }
 
 }  // namespace pneumap

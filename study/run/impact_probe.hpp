@@ -11,7 +11,12 @@
 // within their steps by linear interpolation of the gap. The restitution
 // is the normal separation speed one step after release over the
 // approach speed one step before touch, along the line of centres (or the
-// wall's normal) at that moment.
+// wall's normal) at that moment. An oblique impact also gives its
+// impulse_ratio: the change of the tangential velocity of the centres over
+// that of the normal one, through the impact. A contact that slides
+// throughout (a tangential approach above 7/2 mu (1 + e) times the normal
+// one, for a sphere) has the friction coefficient mu for it: Coulomb's law
+// integrated over the impact.
 
 #include <string>
 #include <utility>
@@ -29,7 +34,8 @@ class ImpactProbe {
   }
   ImpactProbe(const SceneParams& s, const Simulation& sim);
   void observe(const Simulation& sim);
-  // "restitution" and "contact_duration" (s) of the first impact, once it is over.
+  // "restitution" and "contact_duration" (s) of the first impact, once it
+  // is over; "impulse_ratio" too when it was oblique.
   std::vector<std::pair<std::string, double>> metrics() const;
 
  private:
@@ -37,6 +43,7 @@ class ImpactProbe {
     double gap;         // m, surface to surface; < 0 in contact
     double nx, ny;      // unit normal from the particle (the first) to the other body
     double approach;    // m/s, relative velocity along n (> 0 closing)
+    double tangential;  // m/s, relative velocity of the centres across n
   };
   Contact measure(const Simulation& sim) const;
 
@@ -45,6 +52,7 @@ class ImpactProbe {
   double t_last_ = 0;
   double t_touch_ = -1, t_release_ = -1;
   double approach_speed_ = 0, separation_speed_ = 0;
+  double tangential_before_ = 0, tangential_after_ = 0;
   bool awaiting_separation_ = false;
 };
 

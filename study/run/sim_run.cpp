@@ -19,6 +19,7 @@
 #include "study/run/progress.hpp"
 #include "study/run/classify_frames.hpp"
 #include "study/run/impact_probe.hpp"
+#include "study/run/slip_probe.hpp"
 
 namespace pneumap {
 namespace {
@@ -37,7 +38,7 @@ using Figures = std::vector<std::pair<std::string, double>>;
 
 void write_summary(const std::string& path, const SceneParams& s, const Simulation& sim, const StabilityFigures& fig,
                    double wall_seconds, double energy_drift, bool cancelled, const std::optional<Classification>& c,
-                   const Figures& impact) {
+                   const std::pair<std::string, Figures>& probe) {
   const double particle_steps = static_cast<double>(sim.size()) * static_cast<double>(sim.steps());
   JsonWriter j;
   j.begin_object();
@@ -116,9 +117,9 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
     j.end_object();
   }
   j.field("neighbour_rebuilds", sim.neighbour_rebuilds());
-  if (!impact.empty()) {
-    j.begin_object("impact");
-    for (const auto& [name, value] : impact) j.field(name.c_str(), value);
+  if (!probe.second.empty()) {
+    j.begin_object(probe.first.c_str());
+    for (const auto& [name, value] : probe.second) j.field(name.c_str(), value);
     j.end_object();
   }
   if (c) {
@@ -193,15 +194,17 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
     }
   };
 
-  std::optional<ImpactProbe> probe;
-  if (ImpactProbe::applies(s)) probe.emplace(s, sim);
-  // An impact probe reads the state after every step; other runs step
-  // from frame to frame.
+  std::optional<ImpactProbe> impact_probe;
+  std::optional<SlipProbe> slip_probe;
+  if (ImpactProbe::applies(s)) impact_probe.emplace(s, sim);
+  if (SlipProbe::applies(s)) slip_probe.emplace(s);
+  // A probe reads the state after every step; other runs step from frame to frame.
   const auto advance = [&](double target) {
-    if (!probe) return sim.advance_to(target);
+    if (!impact_probe && !slip_probe) return sim.advance_to(target);
     while (sim.time() < target - 0.5 * sim.dt()) {
       if (!sim.advance_to(sim.time() + 0.5 * sim.dt())) return false;
-      probe->observe(sim);
+      if (impact_probe) impact_probe->observe(sim);
+      if (slip_probe) slip_probe->observe(sim);
     }
     return true;
   };
@@ -246,8 +249,11 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
   }
   // An unstable or cancelled run is no result: it gets no label.
   if (classifier && classifier->frames() > 0 && !r.unstable && !cancelled) r.classification = classifier->result();
-  const Figures impact = probe && !sim.watch().unstable ? probe->metrics() : Figures{};
-  write_summary((out / "summary.json").string(), s, sim, fig, wall, drift, cancelled, r.classification, impact);
+  // The probe's figures, summary.json's `impact` or `slip`.
+  std::pair<std::string, Figures> probe;
+  if (!sim.watch().unstable && impact_probe) probe = {"impact", impact_probe->metrics()};
+  if (!sim.watch().unstable && slip_probe) probe = {"slip", slip_probe->metrics()};
+  write_summary((out / "summary.json").string(), s, sim, fig, wall, drift, cancelled, r.classification, probe);
   const double particle_steps = static_cast<double>(sim.size()) * static_cast<double>(sim.steps());
   r.metrics = {{"wall_seconds", wall},
                {"steps", static_cast<double>(sim.steps())},
@@ -257,7 +263,7 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
                {"collision_time", fig.collision_time},
                {"dt_over_collision_time", sim.dt() / fig.collision_time},
                {"kinetic_energy", sim.kinetic_energy()}};
-  r.metrics.insert(r.metrics.end(), impact.begin(), impact.end());
+  r.metrics.insert(r.metrics.end(), probe.second.begin(), probe.second.end());
   // The error indicators (docs/cli.md): energy drift where it means something.
   if (std::isfinite(drift)) r.metrics.push_back({"energy_drift", drift});
   if (sim.gas()) {
@@ -270,6 +276,9 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
     r.metrics.push_back({"gas_wall_seconds", sim.gas_watch().wall_seconds});
     r.metrics.push_back({"pressure_drop_mean", sim.gas_watch().pressure_drop_mean()});
     r.metrics.push_back({"pressure_noise", sim.gas_watch().pressure_noise()});
+    // The noise against the mean: the indicator drawn beside the errors (reference value: indicator).
+    if (const double mean = sim.gas_watch().pressure_drop_mean(); mean != 0)
+      r.metrics.push_back({"pressure_noise_ratio", sim.gas_watch().pressure_noise() / std::abs(mean)});
   }
   return r;
 }
