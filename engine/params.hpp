@@ -93,13 +93,21 @@ struct TimeParams {
   double dt = 0;             // s, DEM step (auto already resolved)
   bool dt_was_auto = true;   // for reporting only
   // dt: auto = the collision time / steps_per_collision (or the critical
-  // dt if that is smaller); engine/stability.hpp says where 50 comes from.
-  double steps_per_collision = 50.0;
+  // dt if that is smaller). 100: the fewest steps at which the analytic
+  // impact errors (the pair's and the wall's restitution, the duration,
+  // the sliding impulse) all stay under 1 % (studies/convergence-dt-*.yaml).
+  double steps_per_collision = 100.0;
   double fluid_dt = 1.0e-4;  // s, the fluid step when fixed
   // fluid_dt: auto: each fluid step is the whole number of DEM steps that
   // brings the gas CFL nearest fluid_cfl from below (Simulation::adaptive_fluid_substeps).
-  bool fluid_dt_auto = false;
+  // The default: the largest CFL target that keeps the paper's reference
+  // cases' statistics within their seed-to-seed spread
+  // (studies/convergence-paper-*.yaml).
+  bool fluid_dt_auto = true;
   double fluid_cfl = 0.5;
+  // A dt above the critical dt is refused unless this is set: then it runs,
+  // and the engine's instability checks must stop it (stability studies).
+  bool run_above_critical_dt = false;
   Integrator integrator = Integrator::verlet;
   bool contact_onset = true; // eq. (13)
 };

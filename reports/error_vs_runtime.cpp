@@ -70,6 +70,16 @@ std::string base_value(const std::string& scene_text, const std::string& path) {
 
 std::string spread_text(const std::optional<double>& s) { return s ? number(*s) : ""; }
 
+// A point's label on the figure: its value, a long one (a whole block such
+// as `time: {duration: 2.0, dt: auto, ...}`) cut short; the table has it whole.
+std::string label_of(const std::string& value) {
+  constexpr std::size_t longest = 28;
+  std::string v = value;
+  for (char& c : v)
+    if (c == '"') c = '\'';
+  return v.size() <= longest ? v : v.substr(0, longest - 3) + "...";
+}
+
 }  // namespace
 
 std::vector<PeerPoint> read_peers(const std::string& path) {
@@ -150,7 +160,7 @@ std::optional<Figure> error_vs_runtime(Database& db, const ReportStudy& study, c
       // A point that hits its reference exactly (error 0, the finest against itself) has no place on a log axis.
       for (const auto& [value, q] : points)
         if (q->error > 0 && q->wall_seconds > 0)
-          rows += fmt::format("{} {} \"{}\"\n", number(q->wall_seconds), number(q->error), value);
+          rows += fmt::format("{} {} \"{}\"\n", number(q->wall_seconds), number(q->error), label_of(value));
       const std::string title = name.empty() ? panel->points.front().setting : name;
       blocks.add(fmt::format("{} {}", panel->reference.metric, title), rows,
                  fmt::format("using 1:2 with linespoints title {}, '' index {} using 1:2:3 with labels offset 1,0.6 "
@@ -172,13 +182,14 @@ std::optional<Figure> error_vs_runtime(Database& db, const ReportStudy& study, c
       spread_line = fmt::format(", {} with lines dt 2 lc rgb '#888888' title 'seed-to-seed spread (finest)'",
                                 number(*panel->base_spread));
     const std::string ref_text = panel->reference.indicator ? "none: the indicator itself"
-                                 : panel->reference.finest ? fmt::format("finest settings: {}", number(panel->value))
-                                                           : number(panel->value);
+                                 : panel->reference.finest ? fmt::format("finest settings, {}", shown(panel->value))
+                                                           : shown(panel->value);
     body += fmt::format(
-        "set title {}\nset xlabel 'wall seconds'\nset ylabel 'relative error'\nset logscale xy\n"
+        "set title {} font ',9'\nset xlabel 'wall seconds'\nset ylabel 'relative error'\nset logscale xy\n"
         "set format y '%.0e'\nset grid lc rgb '#dddddd'\nset key top right font ',9'\n{}{}\n",
-        gnuplot_quote(fmt::format("{} (reference {}{})", panel->reference.metric, ref_text,
-                                  panel->reference.source.empty() ? "" : ": " + panel->reference.source)),
+        // Two lines: the metric and its reference, then where the reference comes from.
+        fmt::format("{} . \"\\n\" . {}", gnuplot_quote(fmt::format("{} (reference: {})", panel->reference.metric, ref_text)),
+                    gnuplot_quote(panel->reference.source)),
         blocks.plot.empty() ? "plot 1/0 notitle" : blocks.plot, blocks.plot.empty() ? "" : spread_line);
   }
   body += "unset multiplot\n";
@@ -195,13 +206,17 @@ std::optional<Figure> error_vs_runtime(Database& db, const ReportStudy& study, c
       "Each setting's relative error |metric / reference - 1| (its seeds averaged) against its wall seconds, one "
       "panel per reference of the study file; {}. The dashed line is the seed-to-seed spread at the finest "
       "settings: a difference below it is not resolved by this many seeds. The table is {}.csv (with each "
-      "point's spread); the defaults below are the engine's.",
+      "point's spread). The engine's defaults, in the table below with this study's errors at them: dt: auto at "
+      "{} steps per collision, the fewest at which every analytic impact error (pair and wall restitution, "
+      "contact duration, sliding impulse) stays under 1 % (studies/convergence-dt-pair.yaml, "
+      "convergence-dt-wall.yaml); fluid_dt: auto at a CFL of {}, the largest that keeps the paper's reference "
+      "cases' statistics within their seed-to-seed spread (studies/convergence-paper-*.yaml).",
       one_at_a_time ? "a line per setting, each varied alone from the finest settings (the base case)"
                     : "a line per combination of the other swept settings",
-      stem);
+      stem, number(TimeParams{}.steps_per_collision), number(TimeParams{}.fluid_cfl));
   // The defaults against this study's evidence.
   f.table.push_back({"setting", "engine default", "reference", "error at the default", "seed spread there",
-                     "wall s at the default", "wall s, finest"});
+                     "seed spread, finest", "wall s at the default", "wall s, finest"});
   for (const ConvergencePanel& panel : panels) {
     std::map<std::string, const ConvergencePoint*> at_default;
     const ConvergencePoint* finest = nullptr;
@@ -221,7 +236,9 @@ std::optional<Figure> error_vs_runtime(Database& db, const ReportStudy& study, c
                                                   number(q->error * q->seeds), q->seeds, panel.base_label)
                                     : fmt::format("{:.3g} %", 100 * q->error);
       f.table.push_back({setting, *default_of(setting), panel.reference.metric, error,
-                         q->spread ? fmt::format("{:.3g} %", 100 * *q->spread) : "-", fmt::format("{:.3g}", q->wall_seconds),
+                         q->spread ? fmt::format("{:.3g} %", 100 * *q->spread) : "-",
+                         panel.base_spread ? fmt::format("{:.3g} %", 100 * *panel.base_spread) : "-",
+                         fmt::format("{:.3g}", q->wall_seconds),
                          finest ? fmt::format("{:.3g}", finest->wall_seconds) : "-"});
     }
   }

@@ -101,7 +101,7 @@ std::optional<Figure> stability_map(const ReportStudy& study, const std::string&
     }
   }
   blocks.add("critical dt of the contact law (stiffness N/m, critical dt s)", line_rows,
-            "using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'critical dt (above: refused at input)'");
+            "using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'critical dt (pneumap check)'");
 
   std::vector<std::string> done_titles;
   for (const StatusStyle& st : status_styles) {
@@ -127,7 +127,6 @@ std::optional<Figure> stability_map(const ReportStudy& study, const std::string&
       "set format x '%.0e'\nset format y '%.0e'\n"
       "set xrange [{}:{}]\nset yrange [{}:{}]\n"
       "set grid lc rgb '#dddddd'\n"
-      // Top right lies above the line, where no case can be (refused).
       "set key inside right top box opaque\n"
       "{}\n",
       gnuplot_quote(fmt::format("{}: stiffness x dt, {} runs", study.name, cases.size())), number(x0), number(x1),
@@ -143,8 +142,9 @@ std::optional<Figure> stability_map(const ReportStudy& study, const std::string&
   f.caption = fmt::format(
       "Each of the {} cases at its contact.stiffness and time.dt, coloured by how it ended (ok: ran to the end; "
       "unstable: stopped by the stability watch), under the critical dt of the contact law for this study's scene "
-      "at each stiffness. A dt above that line is refused when the study is read, and a study with a refused case "
-      "runs none, so refused cases are not in the database: the region above the line is theirs.",
+      "at each stiffness. A scene's dt above that line is refused unless it sets time.run_above_critical_dt (as "
+      "studies/stability-map.yaml does): then the case runs until the stability watch stops it. The line is a bound "
+      "for a close-packed plane, so a loose bed may still run cleanly a little above it.",
       cases.size());
   return f;
 }

@@ -5,9 +5,10 @@
 # so that every error stands beside the seed-to-seed spread. The
 # references are the finest runs' own figures (value: finest): the mean
 # solids velocity, the mean pressure drop, the classifier's suspended and
-# dense shares and the label. `time` (one value) is the whole time block
-# the shipped study used before fluid_dt: auto (a fixed gas step of
-# 2.5e-5 s, dt: auto at 50 steps per collision).
+# dense shares and the label. `time` sets the whole time block: as the
+# shipped study had it before fluid_dt: auto (a fixed gas step of
+# 2.5e-5 s, dt: auto at 50 steps per collision), and with nothing in it: the
+# engine's defaults.
 #
 #   pneumap run studies/convergence-paper-horizontal.yaml -j 1
 #   pneumap report --db results/convergence-paper-horizontal.sqlite --out results/cv-horizontal
@@ -27,6 +28,7 @@ sweep:
   time.fluid_cfl: [0.5, 1.0, 1.5]
   time:
     - {duration: 2.0, dt: auto, fluid_dt: 2.5e-5}
+    - {duration: 2.0}
 seeds: [1, 2, 3]
 classify:
   from: 1.0

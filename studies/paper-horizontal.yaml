@@ -10,11 +10,11 @@ scene:
   particles: {loading: 0.08, diameter: 2.8e-3, density: 1123, init: block, spacing: 1.2}
   contact: {stiffness: 5.0e3, damping: 0.35, friction: 0.3}
   gas: {density: 1.205, viscosity: 1.8e-5, velocity: 10.0, start: 0.5, cell: 4.0e-3}
-  # fluid_dt: at 30 m/s the gas that starts over the settled heap jets
-  # through it at up to ~200 m/s in the first 10 ms: at 5e-5 s that is a
-  # CFL of 2 and the run stops as unstable; at 2.5e-5 s the worst CFL of the
-  # start-up is 1.2 (measured on the 0.32 case).
-  time: {duration: 2.0, dt: auto, fluid_dt: 2.5e-5}
+  # The engine's accuracy defaults (docs/scene.md): dt: auto at 100 steps
+  # per collision, fluid_dt: auto at a CFL of 0.5, which rides the start-up
+  # jet (up to ~200 m/s through the settled heap at 30 m/s) with short gas
+  # steps and lengthens them once the flow settles.
+  time: {duration: 2.0}
   output: {every: 0.01}
 sweep:
   gas.velocity: [10, 30]

@@ -10,7 +10,7 @@ scene:
   particles: {loading: 0.08, diameter: 2.8e-3, density: 1123, init: block, spacing: 1.2}
   contact: {stiffness: 5.0e3, damping: 0.35, friction: 0.3}
   gas: {density: 1.205, viscosity: 1.8e-5, velocity: 14.0, start: 0.5, cell: 4.0e-3}
-  time: {duration: 2.0, dt: auto, fluid_dt: 5.0e-5}  # gas squeezed past beds and plugs: CFL <= 2
+  time: {duration: 2.0}  # the accuracy defaults: dt and fluid_dt auto (docs/scene.md)
   output: {every: 0.01}
 sweep:
   gas.velocity: [14, 24]

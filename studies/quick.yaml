@@ -11,7 +11,7 @@ scene:
   pipe: {orientation: horizontal, length: 1.0, diameter: 0.04, ends: closed_until_gas}
   particles: {loading: 0.08, init: block, spacing: 1.2}
   gas: {velocity: 10.0, start: 0.2, cell: 4.0e-3}
-  time: {duration: 0.5, dt: auto, fluid_dt: 5.0e-5}  # gas squeezed over the bed: CFL <= 2
+  time: {duration: 0.5}  # the accuracy defaults: dt and fluid_dt auto
   output: {every: 0.01}
 sweep:
   gas.velocity: [10, 20]

@@ -42,9 +42,9 @@ TEST_P(Stiffness, SettlingBedRunsCleanWithAutoDt) {
   expect_clean(o);
   const double dt = number_of(o.summary, "dt");
   EXPECT_LE(dt, stability_number(o.summary, "critical_dt"));
-  // Table 1's 5e3 N/m gives 2.41e-6 s; dt sqrt(k) stays that within the
-  // shortening that makes dt divide output.every.
-  EXPECT_NEAR(dt * std::sqrt(k / 5e3), 2.41e-6, 0.02 * 2.41e-6) << "k " << k;
+  // Table 1's 5e3 N/m gives tc / 100 = 1.205e-6 s; dt sqrt(k) stays that
+  // within the shortening that makes dt divide output.every.
+  EXPECT_NEAR(dt * std::sqrt(k / 5e3), 1.205e-6, 0.02 * 1.205e-6) << "k " << k;
 }
 
 INSTANTIATE_TEST_SUITE_P(Extreme, Stiffness, ::testing::Values(5e3, 5e4, 5e5, 5e6, 5e7),
@@ -72,6 +72,25 @@ TEST(Extreme, DtJustOverThePrintedCriticalDtIsRefusedNamingTheLimit) {
   const Outcome o = run_sim(dir, yaml);
   expect_refused(dir, o, line_starting(yaml, "  dt:"), "time.dt",
                  {"stability limit", fmt::format("limit {:.4g} s", critical)});
+}
+
+// With time.run_above_critical_dt the same scene at 5 times the limit
+// runs, and the engine's checks stop it: status unstable, exit 3 (what the
+// stability map's region above the line shows). The printed limit is a
+// bound for a close-packed plane: this loose bed still settles cleanly at
+// 3 times it (measured: largest overlap 0.5 % of d over 0.3 s) and blows
+// up at 5 times, within 0.02 s.
+TEST(Extreme, DtFarOverTheLimitRunsWhenAskedAndIsStoppedAsUnstable) {
+  TempDir dir;
+  Scene s;
+  s.time = "  duration: 0.05\n";
+  const double critical = printed_critical_dt(dir, s.yaml());
+  s.time += fmt::format("  dt: {:.6e}\n  run_above_critical_dt: true\n", 5.0 * critical);
+  const Result check = dir.run("check " + shell_quote(dir.write("over.yaml", s.yaml())));
+  EXPECT_EQ(check.code, 0) << check.err;
+  EXPECT_TRUE(contains(check.out, "ABOVE the critical dt")) << check.out;
+  const Outcome o = run_sim(dir, s.yaml());
+  expect_unstable(o, 0.05, "");
 }
 
 // The printed limit is a dt the scene accepts: at 6e3 N/m the limit is
@@ -119,12 +138,13 @@ TEST(Extreme, GasAtRestRunsClean) {
   EXPECT_LT(stability_number(o.summary, "max_cfl"), 0.2);
 }
 
-// 60 m/s through 4 mm cells at the default fluid_dt 1e-4 s is CFL 1.5 at
-// the inlet but past 2 between the particles of the bed: stopped.
-TEST(Extreme, Gas60MetresPerSecondAtDefaultFluidDtStopsOnCfl) {
+// 60 m/s through 4 mm cells at a fixed fluid_dt of 1e-4 s (the default
+// before fluid_dt: auto) is CFL 1.5 at the inlet but past 2 between the
+// particles of the bed: stopped.
+TEST(Extreme, Gas60MetresPerSecondAtFixedFluidDt1e4StopsOnCfl) {
   Scene s;
   s.gas = "  velocity: 60\n  start: 0.0\n";
-  s.time = "  duration: 0.02\n";
+  s.time = "  duration: 0.02\n  fluid_dt: 1.0e-4\n";
   TempDir dir;
   expect_unstable(run_sim(dir, s.yaml()), 0.02, "fluid CFL");
 }

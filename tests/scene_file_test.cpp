@@ -57,7 +57,9 @@ TEST_F(SceneFile, MinimalSceneTakesTable1Defaults) {
 
   EXPECT_FALSE(s.gas.enabled);
   EXPECT_DOUBLE_EQ(s.time.duration, 2.0);
-  EXPECT_DOUBLE_EQ(s.time.fluid_dt, 1.0e-4);
+  EXPECT_TRUE(s.time.fluid_dt_auto);
+  EXPECT_DOUBLE_EQ(s.time.fluid_cfl, 0.5);
+  EXPECT_DOUBLE_EQ(s.time.steps_per_collision, 100);
   EXPECT_EQ(s.time.integrator, Integrator::verlet);
   EXPECT_TRUE(s.time.contact_onset);
   EXPECT_TRUE(s.time.dt_was_auto);
@@ -87,10 +89,13 @@ TEST_F(SceneFile, GasBlockGivesGasDefaultsAndKeepsClosedUntilGas) {
   EXPECT_EQ(s.gas.porosity, PorosityKernel::paper_3x3);
   EXPECT_FALSE(s.gas.pressure_gradient_force);
   EXPECT_EQ(s.pipe.ends, Ends::closed_until_gas);
-  // dt: auto fits a whole number of times into fluid_dt, and is no larger than recommended.
-  const double substeps = s.time.fluid_dt / s.time.dt;
+  EXPECT_TRUE(s.time.fluid_dt_auto);
+  // dt: auto fits a whole number of times into a fixed fluid_dt, and is no larger than recommended.
+  const SceneParams fixed = load(std::string(minimal) + "gas:\n  velocity: 12\ntime:\n  fluid_dt: 1.0e-4\n");
+  EXPECT_FALSE(fixed.time.fluid_dt_auto);
+  const double substeps = fixed.time.fluid_dt / fixed.time.dt;
   EXPECT_NEAR(substeps, std::round(substeps), 1e-9 * substeps);
-  EXPECT_LE(s.time.dt, stability_figures(s).recommended_dt * (1 + 1e-12));
+  EXPECT_LE(fixed.time.dt, stability_figures(fixed).recommended_dt * (1 + 1e-12));
 }
 
 TEST_F(SceneFile, LoadingResolvesToCount) {
@@ -451,7 +456,7 @@ TEST_F(SceneFile, CheckReportStatesTheStabilityFigures) {
                             "critical dt: ", "chosen dt: ", "dt / collision time: ", "steps: ", "fluid dt: ",
                             "DEM sub-steps per fluid step: ", "restitution", "damping ratio"})
     EXPECT_NE(report.find(label), std::string::npos) << label << " missing from\n" << report;
-  EXPECT_NE(report.find("auto: collision time / 50"), std::string::npos) << report;
+  EXPECT_NE(report.find("auto: collision time / 100 (time.steps_per_collision)"), std::string::npos) << report;
   const long long steps = std::llround(s.time.duration / s.time.dt);
   EXPECT_NE(report.find(fmt::format("steps: {}\n", steps)), std::string::npos) << report;
 }

@@ -80,7 +80,7 @@ TEST(StabilityMap, DrawsTheLawsLineAndEachCaseByStatus) {
   const auto f = pneumap::stability_map(study, dir.path().string());
   ASSERT_TRUE(f);
   EXPECT_EQ(f->stem, "stability-map");
-  EXPECT_TRUE(contains(f->caption, "refused")) << f->caption;
+  EXPECT_TRUE(contains(f->caption, "run_above_critical_dt")) << f->caption;
   EXPECT_TRUE(fs::exists(dir / "stability-map.gp"));
   const auto blocks = blocks_of(read_text(dir / "stability-map.dat"));
 

@@ -36,6 +36,7 @@ inline SceneParams gas_scene() {
   s.gas.enabled = true;
   s.gas.start = 0.0;
   s.gas.pressure_gradient_force = false;
+  s.time.fluid_dt_auto = false;  // the tests' gas steps are the fixed fluid_dt they set
   return s;
 }
 

@@ -28,7 +28,10 @@ std::string contact_line(std::string_view which, const ContactLaw& law, const Co
 
 // Why dt is what it is, for the "chosen dt" line.
 std::string dt_reason(const SceneParams& s, const StabilityFigures& f) {
-  if (!s.time.dt_was_auto) return "from the scene";
+  if (!s.time.dt_was_auto)
+    return s.time.dt > f.critical_dt ? "from the scene, ABOVE the critical dt: time.run_above_critical_dt is set, "
+                                       "so it runs until the instability checks stop it"
+                                     : "from the scene";
   std::string why = f.recommended_dt < f.collision_time / s.time.steps_per_collision
                         ? "auto: critical dt"
                         : fmt::format("auto: collision time / {} (time.steps_per_collision)", num(s.time.steps_per_collision));

@@ -22,7 +22,8 @@ const KeyList linear_only_keys = {"stiffness", "tangential_stiffness"};
 const KeyList hertz_only_keys = {"youngs_modulus", "poisson_ratio", "reference_speed"};
 const KeyList gas_keys = {"density", "viscosity", "velocity", "start", "cell", "drag", "porosity",
                           "pressure_gradient_force", "tolerance", "max_iterations"};
-const KeyList time_keys = {"duration", "dt", "steps_per_collision", "fluid_dt", "fluid_cfl", "integrator", "contact_onset"};
+const KeyList time_keys = {"duration",   "dt",         "steps_per_collision", "run_above_critical_dt",
+                            "fluid_dt",   "fluid_cfl",  "integrator",          "contact_onset"};
 const KeyList output_keys = {"every", "frames", "gas", "vtk"};
 
 // The blocks of the root and the keys each may hold, for scene_file_keys():
@@ -175,7 +176,7 @@ std::optional<double> SceneReader::read_time(const Section& time, SceneParams& s
   TimeParams& t = s.time;
   read(time, "duration", t.duration, Range::positive);
   const YAML::Node* fluid_dt = time.find("fluid_dt");
-  t.fluid_dt_auto = fluid_dt && fluid_dt->IsScalar() && fluid_dt->Scalar() == "auto";
+  t.fluid_dt_auto = !fluid_dt || (fluid_dt->IsScalar() && fluid_dt->Scalar() == "auto");
   if (!t.fluid_dt_auto) read(time, "fluid_dt", t.fluid_dt, Range::positive);
   // The target must leave room below the CFL at which a run is stopped.
   if (read(time, "fluid_cfl", t.fluid_cfl, Range::positive)) {
@@ -189,6 +190,7 @@ std::optional<double> SceneReader::read_time(const Section& time, SceneParams& s
   }
   read_choice(time, "integrator", integrator_names, t.integrator);
   read(time, "contact_onset", t.contact_onset);
+  read(time, "run_above_critical_dt", t.run_above_critical_dt);
   const std::optional<double> dt = read_auto(time, "dt", Range::positive);
   // The number of steps per collision is what dt: auto is made from.
   if (read(time, "steps_per_collision", t.steps_per_collision, Range::positive)) {

@@ -208,10 +208,11 @@ void SceneReader::resolve_dt(const Section& time, std::optional<double> dt, Scen
       s.time.dt = s.output.every / std::ceil(s.output.every / f.recommended_dt);
   } else {
     s.time.dt = *dt;
-    if (*dt > f.critical_dt) {
+    if (*dt > f.critical_dt && !s.time.run_above_critical_dt) {
       error(time.node_or_block("dt"), "time.dt",
             fmt::format("dt {} s is above the stability limit {} s of the contact law, set by the {} "
-                        "(collision time {} s); use dt: auto or a dt below the limit",
+                        "(collision time {} s); use dt: auto or a dt below the limit (or, to test the instability checks, "
+                        "time.run_above_critical_dt: true)",
                         num(*dt), num_limit(f.critical_dt), f.limiting_mode, num(f.limiting_collision_time)));
       return;
     }
