@@ -19,6 +19,7 @@ gas:
 time:
   duration: 1.5
   dt: auto
+  steps_per_collision: 50   # as measured in bench/README.md (the default is now 100)
   fluid_dt: 1.0e-4
 output:
   every: 0.5

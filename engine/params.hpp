@@ -100,11 +100,12 @@ struct TimeParams {
   double fluid_dt = 1.0e-4;  // s, the fluid step when fixed
   // fluid_dt: auto: each fluid step is the whole number of DEM steps that
   // brings the gas CFL nearest fluid_cfl from below (Simulation::adaptive_fluid_substeps).
-  // The default: the largest CFL target that keeps the paper's reference
-  // cases' statistics within their seed-to-seed spread
-  // (studies/convergence-paper-*.yaml).
+  // The default target, 0.25: at 0.5 the paper's 30 m/s / 0.16 horizontal
+  // case keeps a third of the solids in suspension that it keeps at 0.25
+  // (studies/convergence-paper-horizontal-30.yaml); at 0.25 the two
+  // reference cases (studies/convergence-paper-*.yaml) are the finest.
   bool fluid_dt_auto = true;
-  double fluid_cfl = 0.5;
+  double fluid_cfl = 0.25;
   // A dt above the critical dt is refused unless this is set: then it runs,
   // and the engine's instability checks must stop it (stability studies).
   bool run_above_critical_dt = false;

@@ -80,6 +80,18 @@ std::string label_of(const std::string& value) {
   return v.size() <= longest ? v : v.substr(0, longest - 3) + "...";
 }
 
+// Whether a point's difference from the finest settings stands out of the
+// seed noise: the difference of the two means over its standard error,
+// sqrt(s^2 / n + s_f^2 / n_f) (both spreads relative to the reference);
+// beyond 2 standard errors it is called resolved.
+std::string resolved(const ConvergencePoint& q, const ConvergencePoint* finest, const StudyReference& ref) {
+  if (!ref.finest || !finest || q.base || !q.spread || !finest->spread) return "-";
+  const double se = std::sqrt(*q.spread * *q.spread / q.seeds + *finest->spread * *finest->spread / finest->seeds);
+  if (se <= 0) return "-";
+  const double z = q.error / se;
+  return fmt::format("{} ({:.2g} standard errors)", z > 2 ? "yes" : "no", z);
+}
+
 }  // namespace
 
 std::vector<PeerPoint> read_peers(const std::string& path) {
@@ -209,14 +221,14 @@ std::optional<Figure> error_vs_runtime(Database& db, const ReportStudy& study, c
       "point's spread). The engine's defaults, in the table below with this study's errors at them: dt: auto at "
       "{} steps per collision, the fewest at which every analytic impact error (pair and wall restitution, "
       "contact duration, sliding impulse) stays under 1 % (studies/convergence-dt-pair.yaml, "
-      "convergence-dt-wall.yaml); fluid_dt: auto at a CFL of {}, the largest that keeps the paper's reference "
-      "cases' statistics within their seed-to-seed spread (studies/convergence-paper-*.yaml).",
+      "convergence-dt-wall.yaml); fluid_dt: auto at a CFL of {}: at twice that, the paper's horizontal 30 m/s / "
+      "0.16 case keeps a third of the suspension (studies/convergence-paper-horizontal-30.yaml).",
       one_at_a_time ? "a line per setting, each varied alone from the finest settings (the base case)"
                     : "a line per combination of the other swept settings",
       stem, number(TimeParams{}.steps_per_collision), number(TimeParams{}.fluid_cfl));
   // The defaults against this study's evidence.
   f.table.push_back({"setting", "engine default", "reference", "error at the default", "seed spread there",
-                     "seed spread, finest", "wall s at the default", "wall s, finest"});
+                     "seed spread, finest", "resolved by the seeds", "wall s at the default", "wall s, finest"});
   for (const ConvergencePanel& panel : panels) {
     std::map<std::string, const ConvergencePoint*> at_default;
     const ConvergencePoint* finest = nullptr;
@@ -238,6 +250,7 @@ std::optional<Figure> error_vs_runtime(Database& db, const ReportStudy& study, c
       f.table.push_back({setting, *default_of(setting), panel.reference.metric, error,
                          q->spread ? fmt::format("{:.3g} %", 100 * *q->spread) : "-",
                          panel.base_spread ? fmt::format("{:.3g} %", 100 * *panel.base_spread) : "-",
+                         resolved(*q, finest, panel.reference),
                          fmt::format("{:.3g}", q->wall_seconds),
                          finest ? fmt::format("{:.3g}", finest->wall_seconds) : "-"});
     }

@@ -19,6 +19,6 @@ gas:
 time:
   duration: 2.0
   dt: auto        # the collision time / time.steps_per_collision (100)
-  fluid_dt: auto  # each gas step sized to time.fluid_cfl (0.5)
+  fluid_dt: auto  # each gas step sized to time.fluid_cfl (0.25)
 output:
   every: 0.01
