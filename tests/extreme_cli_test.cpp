@@ -91,6 +91,13 @@ TEST(Extreme, DtFarOverTheLimitRunsWhenAskedAndIsStoppedAsUnstable) {
   EXPECT_TRUE(contains(check.out, "ABOVE the critical dt")) << check.out;
   const Outcome o = run_sim(dir, s.yaml());
   expect_unstable(o, 0.05, "");
+  // With dt: auto there is no dt above the limit to run: the key is refused, not ignored.
+  Scene automatic;
+  automatic.time = "  duration: 0.05\n  run_above_critical_dt: true\n";
+  const std::string yaml = automatic.yaml();
+  TempDir fresh;
+  expect_refused(fresh, run_sim(fresh, yaml), line_starting(yaml, "  run_above_critical_dt:"),
+                 "time.run_above_critical_dt", {"dt: auto"});
 }
 
 // The printed limit is a dt the scene accepts: at 6e3 N/m the limit is

@@ -190,8 +190,11 @@ std::optional<double> SceneReader::read_time(const Section& time, SceneParams& s
   }
   read_choice(time, "integrator", integrator_names, t.integrator);
   read(time, "contact_onset", t.contact_onset);
-  read(time, "run_above_critical_dt", t.run_above_critical_dt);
   const std::optional<double> dt = read_auto(time, "dt", Range::positive);
+  // Only a dt in seconds can be above the limit.
+  if (read(time, "run_above_critical_dt", t.run_above_critical_dt) && t.run_above_critical_dt && !dt)
+    error(time.key_node("run_above_critical_dt"), "time.run_above_critical_dt",
+          "applies to a dt in seconds: dt: auto is never above the critical dt");
   // The number of steps per collision is what dt: auto is made from.
   if (read(time, "steps_per_collision", t.steps_per_collision, Range::positive)) {
     if (dt)
