@@ -88,7 +88,7 @@ std::vector<ConvergencePanel> convergence_panels(Database& db, const ReportStudy
       p.value = settings.empty() ? "" : settings.front().second;
       for (std::size_t s = 1; s < settings.size(); ++s)
         p.group += fmt::format("{}{}={}", p.group.empty() ? "" : " ", settings[s].first, settings[s].second);
-      for (const auto& [k, val] : settings) p.case_key += fmt::format("{}{}={}", p.case_key.empty() ? "" : ";", k, val);
+      p.case_key = case_key(settings, false, 0);
       Setting& s = points[p.case_key];
       if (s.samples.empty()) s.point = p;
       s.samples.push_back({*v, r.wall_seconds});

@@ -46,23 +46,11 @@ std::optional<std::string> default_of(const std::string& path) {
   return std::nullopt;
 }
 
-// The base scene's value at a dotted path (its stored text), or the default.
+// The base scene's value at a dotted path (its stored text, written as in
+// case keys), or the default.
 std::string base_value(const std::string& scene_text, const std::string& path) {
   try {
-    YAML::Node node = YAML::Load(scene_text);
-    std::stringstream parts(path);
-    for (std::string part; std::getline(parts, part, '.');) {
-      if (!node.IsMap() || !node[part]) {
-        node.reset();
-        break;
-      }
-      node.reset(node[part]);
-    }
-    if (node.IsDefined() && node.IsScalar()) {
-      const std::string t = node.Scalar();
-      if (const auto v = numeric(t)) return number(*v);
-      return t;
-    }
+    if (const auto v = scalar_at(YAML::Load(scene_text), path)) return *v;
   } catch (const YAML::Exception&) {
   }
   return default_of(path).value_or("base");

@@ -285,15 +285,8 @@ bool StudyReader::set_path(YAML::Node root, const std::string& path, const YAML:
 // Whether the base scene already gives `value` at `path` (a one_at_a_time
 // axis value that is the base's own is the base case, not a case of its own).
 bool StudyReader::base_has(const std::string& path, const YAML::Node& value) const {
-  YAML::Node node;
-  node.reset(base_);
-  for (const std::string& part : split_path(path)) {
-    if (!node.IsMap()) return false;
-    YAML::Node child = node[part];
-    if (!child.IsDefined()) return false;
-    node.reset(child);
-  }
-  return node.IsScalar() && value.IsScalar() && value_text(node) == value_text(value);
+  const std::optional<std::string> own = scalar_at(base_, path);
+  return own && value.IsScalar() && *own == value_text(value);
 }
 
 // One case: the base scene with axis a set to its value v for each (a, v);
@@ -418,6 +411,19 @@ std::string value_text(const YAML::Node& value) {
   YAML::Emitter out;
   out << YAML::Flow << value;
   return out.c_str();
+}
+
+std::optional<std::string> scalar_at(const YAML::Node& root, const std::string& path) {
+  YAML::Node node;
+  node.reset(root);
+  for (const std::string& part : split_path(path)) {
+    if (!node.IsMap()) return std::nullopt;
+    YAML::Node child = node[part];
+    if (!child.IsDefined()) return std::nullopt;
+    node.reset(child);
+  }
+  if (!node.IsScalar()) return std::nullopt;
+  return value_text(node);
 }
 
 std::string case_key(const std::vector<std::pair<std::string, std::string>>& values, bool seeded,

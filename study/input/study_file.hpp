@@ -109,6 +109,10 @@ std::vector<std::string> study_file_keys();
 // shortest round-trip form (10, 0.08, 1e-05), anything else as written.
 std::string value_text(const YAML::Node& value);
 
+// The value at a dotted path of a scene (`time.fluid_cfl`) as value_text
+// writes it; nullopt when the path is absent or not a scalar.
+std::optional<std::string> scalar_at(const YAML::Node& root, const std::string& path);
+
 // The case key of these values (and seed, when the study has seeds).
 std::string case_key(const std::vector<std::pair<std::string, std::string>>& values, bool seeded,
                      std::uint64_t seed);
