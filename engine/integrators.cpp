@@ -10,8 +10,9 @@ namespace {
 struct Streams {
   explicit Streams(Particles& p)
       : x(p.x.data()), y(p.y.data()), vx(p.vx.data()), vy(p.vy.data()), w(p.omega.data()), sx(p.sx.data()),
-        sy(p.sy.data()), sw(p.somega.data()), fx(p.fx.data()), fy(p.fy.data()), tq(p.torque.data()) {}
-  double *x, *y, *vx, *vy, *w, *sx, *sy, *sw;
+        sy(p.sy.data()), sw(p.somega.data()), ax(p.ax_last.data()), ay(p.ay_last.data()), fx(p.fx.data()),
+        fy(p.fy.data()), tq(p.torque.data()) {}
+  double *x, *y, *vx, *vy, *w, *sx, *sy, *sw, *ax, *ay;
   const double *fx, *fy, *tq;
 };
 
@@ -31,7 +32,8 @@ struct Accelerations {
 // the difference of two nearly equal positions. The first step starts from
 // v_0: s_0 = v_0 dt - a_0 dt^2 / 2, so that x_1 = x_0 + v_0 dt + a_0 dt^2/2.
 // The velocity the next step's forces see is s_{n+1} / dt.
-template <bool Gravity, bool Start>
+// Keep: store a_n for the next step's central dashpots (p.ax_last).
+template <bool Gravity, bool Start, bool Keep>
 void position_verlet(Particles& p, const IntegratorContext& c) {
   const double dt = c.dt, dt2 = dt * dt, inv_dt = 1.0 / dt;
   const Streams s(p);
@@ -43,6 +45,10 @@ void position_verlet(Particles& p, const IntegratorContext& c) {
     const double sx_old = Start ? s.vx[i] * dt - 0.5 * ax * dt2 : s.sx[i];
     const double sy_old = Start ? s.vy[i] * dt - 0.5 * ay * dt2 : s.sy[i];
     const double sw_old = Start ? s.w[i] * dt - 0.5 * alpha * dt2 : s.sw[i];
+    if constexpr (Keep) {
+      s.ax[i] = ax;
+      s.ay[i] = ay;
+    }
     s.sx[i] = sx_old + ax * dt2;
     s.sy[i] = sy_old + ay * dt2;
     s.sw[i] = sw_old + alpha * dt2;  // the angle itself is never needed, only its steps
@@ -57,7 +63,7 @@ void position_verlet(Particles& p, const IntegratorContext& c) {
 // Kick-drift-kick with the two kicks of consecutive steps merged:
 // v_{n+1/2} = v_{n-1/2} + a_n dt, x_{n+1} = x_n + v_{n+1/2} dt; the first
 // step starts from v_0 with a half kick.
-template <bool Gravity, bool Start>
+template <bool Gravity, bool Start, bool Keep>
 void velocity_verlet(Particles& p, const IntegratorContext& c) {
   const double dt = c.dt, kick = Start ? 0.5 * dt : dt;
   const Streams s(p);
@@ -65,30 +71,41 @@ void velocity_verlet(Particles& p, const IntegratorContext& c) {
   const int n = static_cast<int>(p.size());
 #pragma GCC ivdep
   for (int i = 0; i < n; ++i) {
-    s.vx[i] += a.x(s, i) * kick;
-    s.vy[i] += a.y(s, i) * kick;
+    const double ax = a.x(s, i), ay = a.y(s, i);
+    if constexpr (Keep) {
+      s.ax[i] = ax;
+      s.ay[i] = ay;
+    }
+    s.vx[i] += ax * kick;
+    s.vy[i] += ay * kick;
     s.w[i] += a.spin(s, i) * kick;
     s.x[i] += s.vx[i] * dt;
     s.y[i] += s.vy[i] * dt;
   }
 }
 
-template <bool Gravity>
+template <bool Gravity, bool Keep>
 void position_verlet_entry(Particles& p, const IntegratorContext& c, bool start) {
-  if (start) position_verlet<Gravity, true>(p, c);
-  else position_verlet<Gravity, false>(p, c);
+  if (start) position_verlet<Gravity, true, Keep>(p, c);
+  else position_verlet<Gravity, false, Keep>(p, c);
 }
-template <bool Gravity>
+template <bool Gravity, bool Keep>
 void velocity_verlet_entry(Particles& p, const IntegratorContext& c, bool start) {
-  if (start) velocity_verlet<Gravity, true>(p, c);
-  else velocity_verlet<Gravity, false>(p, c);
+  if (start) velocity_verlet<Gravity, true, Keep>(p, c);
+  else velocity_verlet<Gravity, false, Keep>(p, c);
+}
+
+template <bool Keep>
+IntegratorKernel select(Integrator kind, bool gravity) {
+  if (kind == Integrator::verlet)
+    return gravity ? &position_verlet_entry<true, Keep> : &position_verlet_entry<false, Keep>;
+  return gravity ? &velocity_verlet_entry<true, Keep> : &velocity_verlet_entry<false, Keep>;
 }
 
 }  // namespace
 
-IntegratorKernel select_integrator(Integrator kind, bool gravity) {
-  if (kind == Integrator::verlet) return gravity ? &position_verlet_entry<true> : &position_verlet_entry<false>;
-  return gravity ? &velocity_verlet_entry<true> : &velocity_verlet_entry<false>;
+IntegratorKernel select_integrator(Integrator kind, bool gravity, bool keep_acceleration) {
+  return keep_acceleration ? select<true>(kind, gravity) : select<false>(kind, gravity);
 }
 
 }  // namespace pneumap

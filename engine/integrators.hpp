@@ -4,13 +4,14 @@
 //
 // Decision: the dashpots and the tangential spring of a step see the
 // velocity of the last drift, v_{n-1/2} = (x_n - x_{n-1}) / dt, which is
-// what eq. (14)'s state holds and what LAMMPS and LIGGGHTS use. A
-// second-order prediction, v_{n-1/2} + a_{n-1} dt/2, is more accurate per
-// contact but goes unstable on the stiffly damped rotation of a particle
+// what eq. (14)'s state holds and what LAMMPS and LIGGGHTS use, except the
+// normal dashpot under time.dashpot_velocity: central (the default), which
+// sees an estimate of v_n built from the last step's acceleration
+// (engine/contact/dashpot_velocity.hpp): the integrators then keep a_n.
+// A plain prediction, v_{n-1/2} + a_{n-1} dt/2 for every dashpot, was
+// refused: it goes unstable on the stiffly damped rotation of a particle
 // held by several contacts (spectral radius > 1 at omega dt ~ 0.5 for
-// zeta ~ 1): it fed energy into settled beds at Table 1's dt. So the
-// conservative forces are second order, the dissipative ones first order
-// in dt; the restitution tests measure that order.
+// zeta ~ 1), and on a damped chain of contacts at half drift's step limit.
 //
 // In exact arithmetic the two schemes then produce the same trajectory
 // (position Verlet is velocity Verlet written in positions); they differ in
@@ -35,7 +36,8 @@ struct IntegratorContext {
 // start: the first step of a run, where v holds v_0 and there is no history.
 using IntegratorKernel = void (*)(Particles&, const IntegratorContext&, bool start);
 
-IntegratorKernel select_integrator(Integrator kind, bool gravity);
+// keep_acceleration: store each step's a_n in p.ax_last, p.ay_last.
+IntegratorKernel select_integrator(Integrator kind, bool gravity, bool keep_acceleration);
 
 // v_n from the drift velocity and the forces of the step that led to t_n.
 struct Velocity {

@@ -52,23 +52,27 @@ void NeighbourList::save_history(const Particles& p) {
   if (first.size() != n + 1) {  // no list yet (first build) or a new particle set
     saved_other_.clear();
     saved_value_.clear();
+    saved_force_.clear();
     return;
   }
+  const auto remembered = [&](int k) { return history[k] != 0.0 || normal_force[k] != 0.0; };
   for (std::size_t i = 0; i < n; ++i)
     for (int k = first[i]; k < first[i + 1]; ++k)
-      if (history[k] != 0.0) ++saved_first_[std::min(p.id[i], p.id[partner[k]]) + 1];
+      if (remembered(k)) ++saved_first_[std::min(p.id[i], p.id[partner[k]]) + 1];
   for (std::size_t a = 0; a < n; ++a) saved_first_[a + 1] += saved_first_[a];
   saved_other_.resize(saved_first_[n]);
   saved_value_.resize(saved_first_[n]);
+  saved_force_.resize(saved_first_[n]);
   std::vector<std::int32_t>& fill = cell_cursor_;
   fill.assign(saved_first_.begin(), saved_first_.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
     for (int k = first[i]; k < first[i + 1]; ++k)
-      if (history[k] != 0.0) {
+      if (remembered(k)) {
         const int a = p.id[i], b = p.id[partner[k]];
         const int slot = fill[std::min(a, b)]++;
         saved_other_[slot] = std::max(a, b);
         saved_value_[slot] = history[k];
+        saved_force_[slot] = normal_force[k];
       }
 }
 
@@ -143,6 +147,8 @@ void NeighbourList::restore_history(const Particles& p) {
   // so a list that keeps growing a little reallocates rarely.
   history.resize(partner.size());
   std::fill(history.begin(), history.end(), 0.0);
+  normal_force.resize(partner.size());
+  std::fill(normal_force.begin(), normal_force.end(), 0.0);
   if (saved_other_.empty()) return;
   const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i)
@@ -152,6 +158,7 @@ void NeighbourList::restore_history(const Particles& p) {
       for (int s = saved_first_[lo]; s < saved_first_[lo + 1]; ++s)
         if (saved_other_[s] == hi) {
           history[k] = saved_value_[s];
+          normal_force[k] = saved_force_[s];
           break;
         }
     }

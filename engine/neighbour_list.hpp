@@ -5,7 +5,8 @@
 // list, CSR: partners of slot i are partner[first[i] .. first[i+1])). The
 // list stays valid until some particle has moved more than skin/2 since the
 // build. Each listed pair carries its tangential spring displacement
-// (`history`), which survives rebuilds: it is keyed by the particles' ids.
+// (`history`) and its last normal force (`normal_force`), which survive
+// rebuilds: they are keyed by the particles' ids.
 // A rebuild also re-sorts the particles into cell order, so a particle's
 // neighbours sit near it in memory.
 
@@ -31,6 +32,7 @@ class NeighbourList {
   std::vector<std::int32_t> first;    // size N + 1
   std::vector<std::int32_t> partner;  // size pair_count
   std::vector<double> history;        // tangential spring displacement, m
+  std::vector<double> normal_force;   // N, at the last step; 0: not in contact then
   // Slots of the particles that may touch a wall before the next rebuild
   // (within R + skin of one): the wall loop visits only these.
   std::vector<std::int32_t> wall_candidates;
@@ -56,9 +58,9 @@ class NeighbourList {
   std::vector<std::int32_t> cell_of_, cell_start_, cell_cursor_, order_;
   std::vector<double> scratch_;
   std::vector<std::int32_t> scratch_id_;
-  // Saved history by the lower id of each pair: other id and value.
+  // Saved history by the lower id of each pair: other id and values.
   std::vector<std::int32_t> saved_first_, saved_other_;
-  std::vector<double> saved_value_;
+  std::vector<double> saved_value_, saved_force_;
 };
 
 }  // namespace pneumap

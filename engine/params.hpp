@@ -22,6 +22,8 @@ enum class DampingIs { ratio, coefficient, restitution, tsuji };
 // written, or Hertz-Mindlin.
 enum class NormalModel { linear, hertz };
 enum class Integrator { verlet, velocity_verlet };
+// The velocity a contact's normal dashpot sees (engine/contact/dashpot_velocity.hpp).
+enum class DashpotVelocity { central, drift };
 enum class InitKind { block, random, list, file };
 
 // One contact law (eqs. 3-6 and 12): particle-particle or particle-wall.
@@ -111,6 +113,9 @@ struct TimeParams {
   bool run_above_critical_dt = false;
   Integrator integrator = Integrator::verlet;
   bool contact_onset = true; // eq. (13)
+  // central: the normal dashpot sees the estimate of v_n, second order in
+  // dt; drift: v_{n-1/2}, first order (LAMMPS' reading).
+  DashpotVelocity dashpot_velocity = DashpotVelocity::central;
 };
 
 struct OutputParams {

@@ -27,9 +27,16 @@ struct Particles {
   // (x_n - x_{n-1}, likewise for the angle). Velocity Verlet: the half-step
   // velocities v_{n-1/2}.
   std::vector<double> sx, sy, somega;
+  // The translational acceleration (m/s^2) the last step applied, a_{n-1}:
+  // the central dashpot's velocity estimate extrapolates it
+  // (engine/contact/dashpot_velocity.hpp; kept only when a scene uses it).
+  std::vector<double> ax_last, ay_last;
   // Tangential spring displacement (m) of each particle's contact with each
   // of the four walls: y = 0, y = D, x = 0, x = L.
   std::vector<double> wall_history[4];
+  // The normal force (N) of each wall contact at the last step, 0 when
+  // there was none (the central dashpot and the release tail).
+  std::vector<double> wall_normal_force[4];
   // Scenes with gas only (empty otherwise): what the coupling sampled at
   // the last fluid step: gas velocity at the centre, porosity, the drag
   // coefficient beta = |f_f|/|u - v|, the pressure-gradient force
@@ -51,9 +58,10 @@ struct Particles {
 
   // Every per-particle double array, for permuting together (the gas ones
   // are empty in scenes without gas).
-  std::array<std::vector<double>*, 22> arrays() {
-    return {&x,  &y,  &vx, &vy, &omega, &fx, &fy, &torque, &rolling_torque, &sx, &sy, &somega,
+  std::array<std::vector<double>*, 28> arrays() {
+    return {&x,  &y,  &vx, &vy, &omega, &fx, &fy, &torque, &rolling_torque, &sx, &sy, &somega, &ax_last, &ay_last,
             &wall_history[0], &wall_history[1], &wall_history[2], &wall_history[3],
+            &wall_normal_force[0], &wall_normal_force[1], &wall_normal_force[2], &wall_normal_force[3],
             &gas_ux, &gas_uy, &gas_porosity, &gas_beta, &pressure_fx, &pressure_fy};
   }
 

@@ -64,7 +64,8 @@ Simulation::Simulation(const SceneParams& scene, const std::vector<ParticleInit>
   integ_.inv_inertia = 1.0 / inertia_;
   integ_.gx = scene.gravity[0];
   integ_.gy = scene.gravity[1];
-  integrator_ = select_integrator(scene.time.integrator, integ_.gx != 0.0 || integ_.gy != 0.0);
+  integrator_ = select_integrator(scene.time.integrator, integ_.gx != 0.0 || integ_.gy != 0.0,
+                                  scene.time.dashpot_velocity == DashpotVelocity::central);
 
   periodic_from_ = periodic_from(scene);
   if (scene.gas.enabled) {

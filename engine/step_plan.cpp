@@ -6,7 +6,7 @@ namespace pneumap {
 
 std::string_view stage_name(Stage s) {
   static constexpr std::array<std::string_view, stage_count> names = {
-      "neighbour_list", "contact", "friction", "cohesion", "contact_onset", "walls", "end_walls", "rolling_friction",
+      "neighbour_list", "contact", "friction", "cohesion", "contact_onset", "central_dashpot", "walls", "end_walls", "rolling_friction",
       "gravity", "gas", "porosity", "drag", "pressure_gradient_force", "verlet", "velocity_verlet", "periodic_ends"};
   return names[static_cast<int>(s)];
 }
@@ -16,7 +16,7 @@ StepPlan plan_step(const SceneParams& s, const ContactModel& pair, const Contact
   StepPlan p;
   const auto terms = [&](const SurfaceCoefficients& c) {
     return ContactTerms{c.has_tangential(), c.has_tangential() && c.cohesion > 0, c.rolling > 0,
-                        s.time.contact_onset};
+                        s.time.contact_onset, s.time.dashpot_velocity == DashpotVelocity::central};
   };
   p.pair = terms(surface_of(pair));
   p.wall = terms(surface_of(wall));
@@ -33,6 +33,7 @@ StepPlan plan_step(const SceneParams& s, const ContactModel& pair, const Contact
   add(Stage::friction, p.pair.tangential || p.wall.tangential);
   add(Stage::cohesion, p.pair.cohesion || p.wall.cohesion);
   add(Stage::contact_onset, s.time.contact_onset);
+  add(Stage::central_dashpot, s.time.dashpot_velocity == DashpotVelocity::central);
   add(Stage::walls);
   add(Stage::end_walls, !periodic);
   add(Stage::rolling_friction, p.rolling);

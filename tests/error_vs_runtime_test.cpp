@@ -53,7 +53,7 @@ TEST(StudyReferences, AreReadAndBadRowsRefused) {
 
 // The CSV's errors are the runs' restitutions against the reference: at
 // dt = 5e-7 s (a 240th of the collision time) under 1 %, and the coarser
-// step's larger (first order in dt, tests/contact_pair_test.cpp).
+// step's larger (second order in dt, tests/contact_pair_test.cpp).
 TEST(ErrorVsRuntime, ReportWritesTheTableAndTheFigure) {
   TempDir dir;
   dir.write("cv.yaml", pair_study);
@@ -126,8 +126,10 @@ TEST(ErrorVsRuntime, FinestReferenceSeedsAndPeers) {
   EXPECT_EQ(std::stod(rows["restitution base"][3]), 0.0);
   EXPECT_EQ(rows["restitution base"][6], "0");
   EXPECT_EQ(rows["restitution base"][7], "2");
-  // A step 8 times longer loses restitution (first order in dt); onset off loses more at 2.5e-7 s than nothing.
-  EXPECT_GT(std::stod(rows["restitution time.dt"][3]), 1e-3);
+  // A step 8 times longer (tc/60) loses restitution at second order in dt,
+  // ~(dt/tc)^2 ~ 3e-4 (7e-4 measured); one that compared the run with
+  // itself would give 0. Onset off loses more at 2.5e-7 s than nothing.
+  EXPECT_GT(std::stod(rows["restitution time.dt"][3]), 1e-4);
   EXPECT_GT(std::stod(rows["restitution time.contact_onset"][3]), 0.0);
   EXPECT_EQ(std::stod(rows["regime time.dt"][3]), 0.0);  // the same label as the base's
   EXPECT_NE(read_text(dir / "report" / "cv" / "error-vs-runtime.dat").find("LAMMPS time.dt=5e-06"), std::string::npos);

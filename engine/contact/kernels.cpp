@@ -5,7 +5,8 @@ namespace {
 
 unsigned bits(const ContactTerms& t, bool ends) {
   return (t.tangential ? 1u : 0u) | (t.tangential && t.cohesion ? 2u : 0u) | (t.rolling ? 4u : 0u) |
-         (ends ? 8u : 0u) | (t.onset ? 16u : 0u);
+         (ends ? 8u : 0u) | (t.onset ? 16u : 0u) |
+         (t.central_dashpot ? 32u : 0u);
 }
 
 }  // namespace

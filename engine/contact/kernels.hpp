@@ -36,6 +36,7 @@ struct ContactTerms {
   bool cohesion = false;
   bool rolling = false;     // eq. (12)
   bool onset = false;       // eq. (13)
+  bool central_dashpot = false;  // time.dashpot_velocity: central (dashpot_velocity.hpp)
 };
 
 PairKernel select_pair_kernel(const ContactModel& law, const ContactTerms& terms, bool periodic);

@@ -14,14 +14,36 @@
 
 namespace pneumap::contact_loops {
 
-template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic, bool Onset>
+// The release tail (onset.hpp) of a contact that has just parted: its
+// normal force over the part of the window it was still in contact, or 0.
+// vn < 0 (parting), gap > 0 (m).
+template <class Law, bool Central>
+[[gnu::always_inline]] inline double release_tail(const Law& law, double gap, double vn, double dt,
+                                                  const CentralDashpot& central) {
+  if (vn >= 0.0) return 0.0;
+  const double in_contact = 0.5 * dt - gap / -vn;
+  if (in_contact <= 0.0) return 0.0;
+  const ContactState state = law.at(-vn * in_contact);
+  const OnsetWeights w =
+      release_tail_weights<Law::spring_onset_quarters, Law::dashpot_onset_quarters>(in_contact, dt);
+  double no_slip = 0.0;
+  return contact_force<false, false, Central>(state, law.surface, vn, 0.0, no_slip, w, central).fn;
+}
+
+// Central: the normal dashpot sees v_n (dashpot_velocity.hpp), which needs
+// each contact's last normal force (nl.normal_force) and each particle's
+// last acceleration (p.ax_last, p.ay_last); the release tail needs the
+// former too, to know which pairs touched at the last step.
+template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic, bool Onset, bool Central>
 void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch) {
+  constexpr bool Remember = Onset || Central;
   const Law& law = *std::get_if<Law>(&ctx.pair);
   const SurfaceCoefficients& c = law.surface;
   const double R = ctx.radius, contact = 2.0 * R, contact2 = contact * contact;
   const double dt = ctx.dt, length = ctx.length, half_length = 0.5 * ctx.length;
   const OnsetWeights steady = full_step(dt);
-  const double half_dt_over_m = 0.5 * dt / c.m_eff;  // speed gained per unit force over dt/2
+  const double half_dt = 0.5 * dt;
+  const double half_dt_over_m = half_dt / c.m_eff;  // speed gained per unit force over dt/2
   double* __restrict fx = p.fx.data();
   double* __restrict fy = p.fy.data();
   double* __restrict tq = p.torque.data();
@@ -34,6 +56,9 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
   const std::int32_t* __restrict first = nl.first.data();
   const std::int32_t* __restrict partner = nl.partner.data();
   double* __restrict hist = nl.history.data();
+  double* __restrict f_last = nl.normal_force.data();
+  const double* __restrict ax_last = p.ax_last.data();
+  const double* __restrict ay_last = p.ay_last.data();
   double max_overlap = watch.max_overlap;
   long sliding = 0;
   const int n = static_cast<int>(p.size());
@@ -49,6 +74,25 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
       const double r2 = dx * dx + dy * dy;
       if (r2 >= contact2) {
         if constexpr (Tangential) hist[k] = 0.0;  // the contact has ended: history goes with it
+        if constexpr (Remember) {
+          if (f_last[k] != 0.0) {
+            if constexpr (Onset) {
+              const double r = std::sqrt(r2);
+              const double nx = dx / r, ny = dy / r;
+              const double vn = (vxi - vx[j]) * nx + (vyi - vy[j]) * ny;
+              CentralDashpot central;
+              if constexpr (Central)
+                central = central_dashpot(vn, (ax_last[i] - ax_last[j]) * nx + (ay_last[i] - ay_last[j]) * ny,
+                                          f_last[k], half_dt, c.m_eff);
+              const double fn = release_tail<Law, Central>(law, r - contact, vn, dt, central);
+              fxi -= fn * nx;
+              fyi -= fn * ny;
+              fx[j] += fn * nx;
+              fy[j] += fn * ny;
+            }
+            f_last[k] = 0.0;
+          }
+        }
         continue;
       }
       const double r = std::sqrt(r2);
@@ -67,13 +111,20 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
         // step: its release is timed with the speed at t, not v_{n-1/2}.
         const double push = vn < 0 ? half_dt_over_m * state.fn_spring : 0.0;
         const double vn_now = vn - push;
-        if (delta < std::abs(vn_now) * dt)
-          weights = onset_weights<Law::spring_onset_quarters, Law::dashpot_onset_quarters>(
-              time_to_surface(dx, dy, push * nx - dvx, push * ny - dvy, contact2), dt);
+        if (delta < std::abs(vn_now) * dt) {
+          const double e = time_to_surface(dx, dy, push * nx - dvx, push * ny - dvy, contact2);
+          if (vn_now > 0 || e < half_dt)  // a release later than dt/2 is the next step's
+            weights = onset_weights<Law::spring_onset_quarters, Law::dashpot_onset_quarters>(e, dt);
+        }
       }
+      CentralDashpot central;
+      if constexpr (Central)
+        central = central_dashpot(vn, (ax_last[i] - ax_last[j]) * nx + (ay_last[i] - ay_last[j]) * ny, f_last[k],
+                                  half_dt, c.m_eff);
       double xi_t = 0.0;
       if constexpr (Tangential) xi_t = hist[k];
-      const ContactForce f = contact_force<Tangential, Cohesion>(state, c, vn, vt, xi_t, weights);
+      const ContactForce f = contact_force<Tangential, Cohesion, Central>(state, c, vn, vt, xi_t, weights, central);
+      if constexpr (Remember) f_last[k] = f.fn;
       if constexpr (Tangential) {
         hist[k] = xi_t;
         sliding += f.sliding;
@@ -108,15 +159,32 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
 
 // One wall, flat, with outward normal (nx, ny) from the particle into the
 // wall; `gap` is the distance from the centre to the wall.
-template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Onset>
+// (axl, ayl): the particle's last acceleration; f_last: this wall
+// contact's last normal force (Central, or Onset for the release tail).
+template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Onset, bool Central>
 [[gnu::always_inline]] inline void wall_contact(const Law& law, double R, double dt, double gap, double nx, double ny,
-                                                double vxi, double vyi, double wi, double& xi_t, double& fx,
-                                                double& fy, double& tq, double& roll, double& max_overlap,
-                                                long& sliding) {
+                                                double vxi, double vyi, double wi, double axl, double ayl,
+                                                double& xi_t, double& f_last, double& fx, double& fy, double& tq,
+                                                double& roll, double& max_overlap, long& sliding) {
+  constexpr bool Remember = Onset || Central;
   const SurfaceCoefficients& c = law.surface;
   const double delta = R - gap;
+  const double half_dt = 0.5 * dt;
   if (delta <= 0) {
     if constexpr (Tangential) xi_t = 0.0;
+    if constexpr (Remember) {
+      if (f_last != 0.0) {
+        if constexpr (Onset) {
+          const double vn = vxi * nx + vyi * ny;
+          CentralDashpot central;
+          if constexpr (Central) central = central_dashpot(vn, axl * nx + ayl * ny, f_last, half_dt, c.m_eff);
+          const double fn = release_tail<Law, Central>(law, -delta, vn, dt, central);
+          fx -= fn * nx;
+          fy -= fn * ny;
+        }
+        f_last = 0.0;
+      }
+    }
     return;
   }
   max_overlap = std::max(max_overlap, delta);
@@ -128,11 +196,17 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Onset>
     // Eq. (13) against a plane: the centre crossed the touching line
     // delta / vn ago, or will cross it back in delta / |vn| (with the
     // speed at t: the spring still pushes, see pair_contacts).
-    const double vn_now = vn < 0 ? vn - 0.5 * dt * state.fn_spring / c.m_eff : vn;
-    if (delta < std::abs(vn_now) * dt)
-      weights = onset_weights<Law::spring_onset_quarters, Law::dashpot_onset_quarters>(delta / std::abs(vn_now), dt);
+    const double vn_now = vn < 0 ? vn - half_dt * state.fn_spring / c.m_eff : vn;
+    if (delta < std::abs(vn_now) * dt) {
+      const double e = delta / std::abs(vn_now);
+      if (vn_now > 0 || e < half_dt)  // a release later than dt/2 is the next step's
+        weights = onset_weights<Law::spring_onset_quarters, Law::dashpot_onset_quarters>(e, dt);
+    }
   }
-  const ContactForce f = contact_force<Tangential, Cohesion>(state, c, vn, vt, xi_t, weights);
+  CentralDashpot central;
+  if constexpr (Central) central = central_dashpot(vn, axl * nx + ayl * ny, f_last, half_dt, c.m_eff);
+  const ContactForce f = contact_force<Tangential, Cohesion, Central>(state, c, vn, vt, xi_t, weights, central);
+  if constexpr (Remember) f_last = f.fn;
   sliding += f.sliding;
   fx += -f.fn * nx - f.ft * ny;
   fy += -f.fn * ny + f.ft * nx;
@@ -140,7 +214,7 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Onset>
   if constexpr (Rolling) roll += rolling_resistance(c, f.fn_spring);
 }
 
-template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool EndWalls, bool Onset>
+template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool EndWalls, bool Onset, bool Central>
 void wall_contacts(Particles& p, const NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch) {
   const Law& law = *std::get_if<Law>(&ctx.wall);
   const double R = ctx.radius, dt = ctx.dt, D = ctx.width, L = ctx.length;
@@ -150,11 +224,14 @@ void wall_contacts(Particles& p, const NeighbourList& nl, const ContactContext& 
   for (const std::int32_t i : nl.wall_candidates) {
     const double xi = p.x[i], yi = p.y[i];
     const double vxi = p.vx[i], vyi = p.vy[i], wi = p.omega[i];
+    const double axl = Central ? p.ax_last[i] : 0.0, ayl = Central ? p.ay_last[i] : 0.0;
     double fx = 0, fy = 0, tq = 0, roll = 0;
+    double unused = 0.0;
     auto touch = [&](int wall, double gap, double nx, double ny) {
-      wall_contact<Law, Tangential, Cohesion, Rolling, Onset>(law, R, dt, gap, nx, ny, vxi, vyi, wi,
-                                                              p.wall_history[wall][i], fx, fy, tq, roll,
-                                                              max_overlap, sliding);
+      double& f_last = (Onset || Central) ? p.wall_normal_force[wall][i] : unused;
+      wall_contact<Law, Tangential, Cohesion, Rolling, Onset, Central>(law, R, dt, gap, nx, ny, vxi, vyi, wi, axl,
+                                                                       ayl, p.wall_history[wall][i], f_last, fx, fy,
+                                                                       tq, roll, max_overlap, sliding);
     };
     touch(0, yi, 0.0, -1.0);     // y = 0
     touch(1, D - yi, 0.0, 1.0);  // y = D
@@ -176,16 +253,16 @@ void wall_contacts(Particles& p, const NeighbourList& nl, const ContactContext& 
 }
 
 // Bits: 1 tangential, 2 cohesion (only with tangential), 4 rolling,
-// 8 periodic (pairs) or end walls (walls), 16 onset.
+// 8 periodic (pairs) or end walls (walls), 16 onset, 32 central dashpot.
 template <class Law, unsigned Bits>
 void pair_entry(Particles& p, NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch) {
-  pair_contacts<Law, (Bits & 1u) != 0, (Bits & 3u) == 3u, (Bits & 4u) != 0, (Bits & 8u) != 0, (Bits & 16u) != 0>(
-      p, nl, ctx, watch);
+  pair_contacts<Law, (Bits & 1u) != 0, (Bits & 3u) == 3u, (Bits & 4u) != 0, (Bits & 8u) != 0, (Bits & 16u) != 0,
+                (Bits & 32u) != 0>(p, nl, ctx, watch);
 }
 template <class Law, unsigned Bits>
 void wall_entry(Particles& p, const NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch) {
-  wall_contacts<Law, (Bits & 1u) != 0, (Bits & 3u) == 3u, (Bits & 4u) != 0, (Bits & 8u) != 0, (Bits & 16u) != 0>(
-      p, nl, ctx, watch);
+  wall_contacts<Law, (Bits & 1u) != 0, (Bits & 3u) == 3u, (Bits & 4u) != 0, (Bits & 8u) != 0, (Bits & 16u) != 0,
+                (Bits & 32u) != 0>(p, nl, ctx, watch);
 }
 template <class Law, unsigned... B>
 constexpr std::array<PairKernel, sizeof...(B)> pair_table(std::integer_sequence<unsigned, B...>) {
@@ -203,12 +280,12 @@ namespace pneumap {
 // One law's tables; kernels_<law>.cpp instantiates them.
 template <class Law>
 PairKernel pair_kernel_of(unsigned bits) {
-  static constexpr auto table = contact_loops::pair_table<Law>(std::make_integer_sequence<unsigned, 32>{});
+  static constexpr auto table = contact_loops::pair_table<Law>(std::make_integer_sequence<unsigned, 64>{});
   return table[bits];
 }
 template <class Law>
 WallKernel wall_kernel_of(unsigned bits) {
-  static constexpr auto table = contact_loops::wall_table<Law>(std::make_integer_sequence<unsigned, 32>{});
+  static constexpr auto table = contact_loops::wall_table<Law>(std::make_integer_sequence<unsigned, 64>{});
   return table[bits];
 }
 

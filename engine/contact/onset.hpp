@@ -1,20 +1,36 @@
 #pragma once
 // Contact onset and release (eq. 13).
 //
-// A contact that began during this step began `elapsed` < dt ago; one that
-// will end during the next half step or so ends `elapsed` from now (eq.
-// 13's other root: the partial step is mirrored in time). The step's force
-// is a kick standing for the impulse over [t - dt/2, t + dt/2]. A force that
-// grows as s^p with the time s in contact (p = 1 for a linear spring, 3/2
-// for a Hertz spring, 0 for a constant dashpot, 1/4 for a Hertz dashpot
-// proportional to delta^(1/4)) has the true impulse
-// F(elapsed) (elapsed + dt/2)^(p+1) / ((p + 1) elapsed^p) over the part in
-// contact, where the kick would give F(elapsed) dt. The weights below make
-// the kick carry exactly that impulse, so a coarse step neither injects
-// nor loses energy at touch or release; the tangential spring is loaded
-// only over the time in contact. Correcting both ends keeps the scheme
-// symmetric in time, so an elastic impact stays unbiased on average.
-// Contacts well inside their duration have weights 1.
+// Each step's force is a kick standing for the impulse over its window
+// [t - dt/2, t + dt/2]. A force that grows as s^p with the time s in
+// contact (p = 1 for a linear spring, 3/2 for a Hertz spring, 0 for a
+// constant dashpot, 1/4 for a Hertz dashpot proportional to delta^(1/4))
+// has the impulse F(e) (e + dt/2)^(p+1) / ((p + 1) e^p) from s = 0 to the
+// window's end, e the time in contact at t, where the kick would give
+// F(e) dt. The weights below make the kick carry exactly that impulse.
+//
+//   touch    a contact that began e < dt ago takes the onset weights; when
+//            e > dt/2 it began in the last step's window, where the last
+//            step saw no overlap, so it claims that part too.
+//   release  eq. (13)'s other root: a contact that will end e < dt/2 from
+//            now ends inside this window and takes the mirrored weights.
+//            One that ends later in the next window is left to the next
+//            step: if that step still sees an overlap it is a release of
+//            its own, if not it is the tail below. (Claiming the next
+//            window here would count it twice whenever the straight-line
+//            release time is off and the next step still overlaps: -9 %
+//            on some phases of a coarse impact.)
+//   tail     a pair that was in contact at the last step and has parted
+//            since = gap / |v_n| ago, since < dt/2, was in contact for
+//            s = dt/2 - since of this window: the kick carries that
+//            impulse, from the law's state at the overlap it had at the
+//            window's start, |v_n| s (release_tail_weights).
+//
+// A coarse step thus neither injects nor loses energy at touch or release;
+// the tangential spring is loaded only over the time in contact (and not
+// in a tail). Correcting both ends keeps the scheme symmetric in time, so
+// an elastic impact stays unbiased. Contacts well inside their duration
+// have weights 1.
 //
 // Each normal law states its two exponents (engine/contact/linear_spring.hpp,
 // hertz_mindlin.hpp); the tangential spring grows with the normal one
@@ -49,6 +65,16 @@ inline OnsetWeights onset_weights(double elapsed, double dt) {
     return std::pow(reach, p + 1.0) / ((p + 1.0) * std::pow(e, p) * dt);
   };
   return {weight(SpringQuarters), weight(DashpotQuarters), e};
+}
+
+// A tail of `in_contact` = s seconds at the start of the window, with the
+// law's state taken at the overlap of the window's start: the spring and
+// the dashpot fall to zero as u^p over the time u left to the release, so
+// they carry F s / (p + 1) of the kick's F dt.
+template <int SpringQuarters, int DashpotQuarters>
+inline OnsetWeights release_tail_weights(double in_contact, double dt) {
+  const double f = in_contact / dt;
+  return {f / (1.0 + 0.25 * SpringQuarters), f / (1.0 + 0.25 * DashpotQuarters), 0.0};
 }
 
 // Eq. (13): the time from the surfaces' touch to now (approach) or from now

@@ -18,6 +18,7 @@
 #include <cmath>
 
 #include "engine/contact/contact_state.hpp"
+#include "engine/contact/dashpot_velocity.hpp"
 #include "engine/contact/onset.hpp"
 
 namespace pneumap {
@@ -30,12 +31,19 @@ struct ContactForce {
 };
 
 // `xi` is the contact's tangential spring displacement (m), updated in place.
-template <bool Tangential, bool Cohesion>
+// Central: eq. (5)'s dashpot sees the central velocity estimate of
+// dashpot_velocity.hpp instead of vn.
+template <bool Tangential, bool Cohesion, bool Central = false>
 [[gnu::always_inline]] inline ContactForce contact_force(const ContactState& s, const SurfaceCoefficients& c,
-                                                         double vn, double vt, double& xi, const OnsetWeights& w) {
+                                                         double vn, double vt, double& xi, const OnsetWeights& w,
+                                                         const CentralDashpot& central = {}) {
   ContactForce f;
-  f.fn_spring = s.fn_spring * w.spring;          // eq. (3)
-  f.fn = f.fn_spring + s.eta_n * vn * w.dashpot;  // + eq. (5)
+  f.fn_spring = s.fn_spring * w.spring;  // eq. (3)
+  const double eta_n = s.eta_n * w.dashpot;
+  if constexpr (Central)  // + eq. (5) at v_n, implicit in the own force
+    f.fn = (f.fn_spring + eta_n * central.base_velocity) / (1.0 + eta_n * central.half_dt_over_m);
+  else
+    f.fn = f.fn_spring + eta_n * vn;  // + eq. (5) at v_{n-1/2}
   f.ft = 0.0;
   f.sliding = false;
   if constexpr (Tangential) {

@@ -23,7 +23,8 @@ const KeyList hertz_only_keys = {"youngs_modulus", "poisson_ratio", "reference_s
 const KeyList gas_keys = {"density", "viscosity", "velocity", "start", "cell", "drag", "porosity",
                           "pressure_gradient_force", "tolerance", "max_iterations"};
 const KeyList time_keys = {"duration",   "dt",         "steps_per_collision", "run_above_critical_dt",
-                            "fluid_dt",   "fluid_cfl",  "integrator",          "contact_onset"};
+                            "fluid_dt",   "fluid_cfl",  "integrator",          "contact_onset",
+                            "dashpot_velocity"};
 const KeyList output_keys = {"every", "frames", "gas", "vtk"};
 
 // The blocks of the root and the keys each may hold, for scene_file_keys():
@@ -190,6 +191,7 @@ std::optional<double> SceneReader::read_time(const Section& time, SceneParams& s
   }
   read_choice(time, "integrator", integrator_names, t.integrator);
   read(time, "contact_onset", t.contact_onset);
+  read_choice(time, "dashpot_velocity", dashpot_velocity_names, t.dashpot_velocity);
   const std::optional<double> dt = read_auto(time, "dt", Range::positive);
   // Only a dt in seconds can be above the limit.
   if (read(time, "run_above_critical_dt", t.run_above_critical_dt) && t.run_above_critical_dt && !dt)

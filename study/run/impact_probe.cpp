@@ -48,10 +48,15 @@ void ImpactProbe::observe(const Simulation& sim) {
   const double t = sim.time();
   const auto crossing = [&] { return t_last_ + (t - t_last_) * last_.gap / (last_.gap - now.gap); };
   if (awaiting_separation_) {
-    // One step after release: the rebound speed, along the normal the contact had.
-    separation_speed_ = -now.approach;
-    tangential_after_ = now.tangential;
-    awaiting_separation_ = false;
+    // Two samples after release: the first one's step may still carry the
+    // release tail (engine/contact/onset.hpp), and the velocity a sample
+    // reports adds half of its last step's kick. The rebound speed, along
+    // the normal the contact had.
+    if (++steps_since_release_ == 2) {
+      separation_speed_ = -now.approach;
+      tangential_after_ = now.tangential;
+      awaiting_separation_ = false;
+    }
   } else if (t_touch_ < 0 && last_.gap >= 0 && now.gap < 0) {
     t_touch_ = crossing();
     approach_speed_ = last_.approach;

@@ -9,7 +9,8 @@
 // The gap between the surfaces (the pair's, or the particle's to its
 // nearest wall) is read after every step; touch and release are placed
 // within their steps by linear interpolation of the gap. The restitution
-// is the normal separation speed one step after release over the
+// is the normal separation speed two samples after release (once the
+// release tail's kick is over) over the
 // approach speed one step before touch, along the line of centres (or the
 // wall's normal) at that moment. An oblique impact also gives its
 // impulse_ratio: the change of the tangential velocity of the centres over
@@ -54,6 +55,7 @@ class ImpactProbe {
   double approach_speed_ = 0, separation_speed_ = 0;
   double tangential_before_ = 0, tangential_after_ = 0;
   bool awaiting_separation_ = false;
+  int steps_since_release_ = 0;
 };
 
 }  // namespace pneumap

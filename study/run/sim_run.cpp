@@ -74,6 +74,7 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
   }
   j.end_object();
   j.field("integrator", std::string(name_of(integrator_names, s.time.integrator)));
+  j.field("dashpot_velocity", std::string(name_of(dashpot_velocity_names, s.time.dashpot_velocity)));
   j.begin_object("stability");
   j.field("collision_time", fig.collision_time);
   j.field("collision_time_wall", fig.wall.collision_time);
