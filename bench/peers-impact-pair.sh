@@ -6,7 +6,9 @@
 #   bench/peers-impact-pair.sh        # from anywhere; runs from the repo root
 #
 # (1) pneumap run studies/convergence-dt-pair.yaml (its dt sweep, eq. 13 on
-# and off) into bench/out/peers/pair.sqlite; (2) LAMMPS on
+# and off, central and drift dashpot) into bench/out/peers/pair.sqlite;
+# the table's columns: the defaults (eq. 13 on, central dashpot) and
+# LAMMPS' scheme (eq. 13 off, drift dashpot); (2) LAMMPS on
 # bench/lammps/impact-pair.in at each of the study's dt values, its
 # restitution against the same reference (0.30919, the contact law's
 # promise) and its Loop time as wall seconds; (3) bench/out/peers/peers.csv
@@ -50,11 +52,11 @@ done
 
 # --- (3) the table and the report ----------------------------------------------
 echo "restitution against $REFERENCE (the contact law's promise), relative error:"
-printf '%-10s %-18s %-18s %-18s\n' "dt (s)" "pneumap, eq.13 on" "pneumap, eq.13 off" "LAMMPS"
+printf '%-10s %-18s %-18s %-18s\n' "dt (s)" "pneumap, defaults" "pneumap, LAMMPS'" "LAMMPS"
 for dt in $DTS; do
   key=$(python3 -c "import sys; print(f'{float(sys.argv[1]):g}')" "$dt")
-  on=$(sqlite3 "$OUT/pair.sqlite" "select m.value from runs r join metrics m on m.run_id = r.id where m.name = 'restitution' and r.case_key = 'time.dt=$key;time.contact_onset=true'")
-  off=$(sqlite3 "$OUT/pair.sqlite" "select m.value from runs r join metrics m on m.run_id = r.id where m.name = 'restitution' and r.case_key = 'time.dt=$key;time.contact_onset=false'")
+  on=$(sqlite3 "$OUT/pair.sqlite" "select m.value from runs r join metrics m on m.run_id = r.id where m.name = 'restitution' and r.case_key = 'time.dt=$key;time.contact_onset=true;time.dashpot_velocity=central'")
+  off=$(sqlite3 "$OUT/pair.sqlite" "select m.value from runs r join metrics m on m.run_id = r.id where m.name = 'restitution' and r.case_key = 'time.dt=$key;time.contact_onset=false;time.dashpot_velocity=drift'")
   lmp=$(awk -F, -v v="$key" '$3 == v {print $5}' "$OUT/peers.csv")
   python3 -c "import sys; r = float(sys.argv[1]); on, off, lmp = map(float, sys.argv[3:]); print(f'{sys.argv[2]:<10} {100*abs(on/r-1):>8.3f} %         {100*abs(off/r-1):>8.3f} %         {100*lmp:>8.3f} %')" \
     "$REFERENCE" "$key" "$on" "$off" "$lmp"

@@ -95,10 +95,14 @@ struct TimeParams {
   double dt = 0;             // s, DEM step (auto already resolved)
   bool dt_was_auto = true;   // for reporting only
   // dt: auto = the collision time / steps_per_collision (or the critical
-  // dt if that is smaller). 100: the fewest steps at which the analytic
-  // impact errors (the pair's and the wall's restitution, the duration,
-  // the sliding impulse) all stay under 1 % (studies/convergence-dt-*.yaml).
-  double steps_per_collision = 100.0;
+  // dt if that is smaller). 50: the analytic impact errors stay under 1 %
+  // from 20 steps (0.13 % at 50; studies/convergence-dt-*.yaml), but the
+  // paper's vertical plug moves faster as the step grows (+0.9 % of its
+  // mean velocity at 50, 1.6 standard errors of three seeds; +1.8 % and
+  // +2.3 % at 25 and 20, 4-5 standard errors:
+  // studies/convergence-paper-vertical.yaml): 50 is the fewest that leaves
+  // both reference cases within their seeds' spread.
+  double steps_per_collision = 50.0;
   double fluid_dt = 1.0e-4;  // s, the fluid step when fixed
   // fluid_dt: auto: each fluid step is the whole number of DEM steps that
   // brings the gas CFL nearest fluid_cfl from below (Simulation::adaptive_fluid_substeps).

@@ -54,8 +54,8 @@ struct StabilityFigures {
 // a dense bed needs dt smaller by that factor than one contact alone.
 inline constexpr double close_packing_frequency_factor = 1.7320508075688772;
 
-// dt: auto = collision_time / time.steps_per_collision (TimeParams; 50 by
-// default), or the critical dt if that is smaller.
+// dt: auto = collision_time / time.steps_per_collision (TimeParams), or
+// the critical dt if that is smaller.
 
 // Figures for a scene; uses s.time.dt as the chosen dt (0 if not yet known).
 StabilityFigures stability_figures(const SceneParams& s);

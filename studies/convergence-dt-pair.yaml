@@ -5,7 +5,10 @@
 # 1.2049e-4 s; the run's own figures are its `restitution` and
 # `contact_duration` metrics (study/run/impact_probe.hpp). Swept: the DEM
 # step, from the paper's 1e-7 s (1,200 steps per collision) to a 12th of
-# the collision time, with and without the contact-onset correction.
+# the collision time, with and without the contact-onset correction, with
+# the central dashpot (the default) and the drift one (LAMMPS' reading:
+# with the onset correction off, LAMMPS' scheme; bench/peers-impact-pair.sh
+# runs LAMMPS beside it).
 #
 #   pneumap run studies/convergence-dt-pair.yaml
 #   pneumap report --db results/convergence-dt-pair.sqlite --out results/convergence-report
@@ -30,3 +33,4 @@ reference:
 sweep:
   time.dt: [1.0e-7, 3.0e-7, 1.0e-6, 2.5e-6, 5.0e-6, 1.0e-5]
   time.contact_onset: [true, false]
+  time.dashpot_velocity: [central, drift]

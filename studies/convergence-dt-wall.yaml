@@ -33,3 +33,4 @@ reference:
 sweep:
   time.dt: [1.0e-7, 3.0e-7, 1.0e-6, 2.5e-6, 5.0e-6, 1.0e-5]
   time.contact_onset: [true, false]
+  time.dashpot_velocity: [central, drift]

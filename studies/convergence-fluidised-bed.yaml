@@ -6,7 +6,7 @@
 # Pa; the pressure noise (the standard deviation of one fluid step's drop
 # over its mean, pressure_noise_ratio) is drawn beside it as an indicator.
 # Varied one at a time from a base (4 mm cells, eq. 19's kernel,
-# fluid_dt: auto at a CFL of 0.5, dt: auto at 100 steps per collision,
+# fluid_dt: auto at a CFL of 0.5, dt: auto at the default steps per collision,
 # position Verlet, eq. 13 on):
 # the gas cell (2 and 8 mm), the porosity kernel, the gas CFL target, the
 # integrator, the contact-onset correction; two seeds each, for the

@@ -2,7 +2,7 @@
 # homogeneous) at 100 steps per collision: the gas CFL target from the
 # finest, 0.125 (the base), to 0.25 and 0.5, and the time block the shipped
 # study had before fluid_dt: auto (a fixed gas step of 2.5e-5 s, 50 steps
-# per collision); two seeds each. Here the gas step decides how
+# per collision, the drift dashpot); two seeds each. Here the gas step decides how
 # much of the solids the flow holds in suspension: at a CFL of 0.5 a third
 # of what it holds at 0.25, which is why fluid_cfl's default is 0.25.
 #
@@ -22,7 +22,7 @@ sweep_mode: one_at_a_time
 sweep:
   time.fluid_cfl: [0.25, 0.5]
   time:
-    - {duration: 2.0, dt: auto, steps_per_collision: 50, fluid_dt: 2.5e-5}
+    - {duration: 2.0, dt: auto, steps_per_collision: 50, fluid_dt: 2.5e-5, dashpot_velocity: drift}
 seeds: [1, 2]
 classify:
   from: 1.0

@@ -5,12 +5,14 @@
 # so that every error stands beside the seed-to-seed spread. The
 # references are the finest runs' own figures (value: finest): the mean
 # solids velocity, the mean pressure drop, the classifier's suspended and
-# dense shares and the label. `time` sets the whole time block: as the
+# plug shares and the label. `time` sets the whole time block: as the
 # shipped study had it before fluid_dt: auto (a fixed gas step of
-# 5e-5 s, dt: auto at 50 steps per collision), and at 100 steps per
-# collision with a gas CFL of 0.5 (the defaults first chosen, before the
-# 30 m/s case, convergence-paper-horizontal-30.yaml, moved the CFL to 0.25;
-# 100 steps at 0.25, today's defaults, is the steps_per_collision=100 point).
+# 5e-5 s, 50 steps per collision, the drift dashpot), and at 100 steps
+# per collision with a gas CFL of 0.5 and the drift dashpot (the defaults
+# first chosen, before the 30 m/s case, convergence-paper-horizontal-30.yaml,
+# moved the CFL to 0.25 and the central dashpot let the steps fall to 20;
+# today's defaults, 20 steps at a CFL of 0.25, are the
+# steps_per_collision=20 point).
 #
 #   pneumap run studies/convergence-paper-vertical.yaml -j 1
 #   pneumap report --db results/convergence-paper-vertical.sqlite --out results/cv-vertical
@@ -26,11 +28,11 @@ scene:
   output: {every: 0.01}
 sweep_mode: one_at_a_time
 sweep:
-  time.steps_per_collision: [100, 50, 25]
+  time.steps_per_collision: [100, 50, 25, 20]
   time.fluid_cfl: [0.5, 1.0, 1.5]
   time:
-    - {duration: 2.0, dt: auto, fluid_dt: 5.0e-5}
-    - {duration: 2.0, steps_per_collision: 100, fluid_dt: auto, fluid_cfl: 0.5}
+    - {duration: 2.0, dt: auto, steps_per_collision: 50, fluid_dt: 5.0e-5, dashpot_velocity: drift}
+    - {duration: 2.0, steps_per_collision: 100, fluid_dt: auto, fluid_cfl: 0.5, dashpot_velocity: drift}
 seeds: [1, 2, 3]
 classify:
   from: 1.0

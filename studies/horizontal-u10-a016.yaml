@@ -18,7 +18,7 @@ gas:
   cell: 4.0e-3
 time:
   duration: 2.0
-  dt: auto        # the collision time / time.steps_per_collision (100)
+  dt: auto        # the collision time / time.steps_per_collision (50)
   fluid_dt: auto  # each gas step sized to time.fluid_cfl (0.25)
 output:
   every: 0.01

@@ -30,8 +30,8 @@ TEST(WallImpact, NormalRestitutionAndDurationAreTheOscillators) {
     const WallImpact im = wall_impact(s, 0.0, 1.0);
     std::printf("wall zeta %.2f: e %.5f exact %.5f; duration %.4e s exact %.4e s\n", zeta, im.vy, e, im.duration,
                 std::numbers::pi / omega_d);
-    // dt = tc/200 with the first-order dashpot (integrators.hpp): the
-    // error is about zeta/200 of e, well inside 1 %.
+    // dt = tc/200: the error is at most the drift dashpot's first-order
+    // zeta/200 of e (dashpot_velocity.hpp), well inside 1 %.
     EXPECT_NEAR(im.vy, e, 0.01 * e);
     EXPECT_NEAR(im.duration, std::numbers::pi / omega_d, std::numbers::pi / omega_d / 200);
     EXPECT_EQ(im.vx, 0.0);

@@ -2,8 +2,8 @@
 // `damping_is` must give, in an impact run through the engine, the
 // restitution it promises, for both normal laws, at a pair and at a wall.
 //
-// Tolerance: 1 % of e. At dt = tc/200 the first-order dashpot
-// (integrators.hpp) is off by about zeta/200 of e; a reading that used the
+// Tolerance: 1 % of e. At dt = tc/200 even the first-order drift dashpot
+// (engine/contact/dashpot_velocity.hpp) is off by only about zeta/200 of e; a reading that used the
 // wrong mass (m for m_eff) or the wrong spring misses by 10 % or more.
 
 #include <gtest/gtest.h>

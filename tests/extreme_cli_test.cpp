@@ -42,9 +42,9 @@ TEST_P(Stiffness, SettlingBedRunsCleanWithAutoDt) {
   expect_clean(o);
   const double dt = number_of(o.summary, "dt");
   EXPECT_LE(dt, stability_number(o.summary, "critical_dt"));
-  // Table 1's 5e3 N/m gives tc / 100 = 1.205e-6 s; dt sqrt(k) stays that
+  // Table 1's 5e3 N/m gives tc / 50 = 2.410e-6 s; dt sqrt(k) stays that
   // within the shortening that makes dt divide output.every.
-  EXPECT_NEAR(dt * std::sqrt(k / 5e3), 1.205e-6, 0.02 * 1.205e-6) << "k " << k;
+  EXPECT_NEAR(dt * std::sqrt(k / 5e3), 2.410e-6, 0.02 * 2.410e-6) << "k " << k;
 }
 
 INSTANTIATE_TEST_SUITE_P(Extreme, Stiffness, ::testing::Values(5e3, 5e4, 5e5, 5e6, 5e7),

@@ -27,8 +27,8 @@ std::map<std::string, double> run_metrics(const SceneParams& s, const std::strin
 }
 
 // Table 1's pair (ratio 0.35): e = exp(-pi z / sqrt(1 - z^2)) = 0.309 and
-// pi / omega_d; at dt = tc/200 with the first-order dashpot the run is off
-// by about zeta/200 of e, and the interpolated crossings by a fraction of
+// pi / omega_d; at dt = tc/200 the run is off by at most about zeta/200
+// of e (the drift dashpot's first-order error; the central one's is far less), and the interpolated crossings by a fraction of
 // a step in the duration: 1 % and 0.5 % hold, a wrong m_eff misses by 40 %.
 TEST_F(SceneFile, ImpactProbeMeasuresThePairsRestitutionAndDuration) {
   const SceneParams s = load(
@@ -67,8 +67,8 @@ TEST_F(SceneFile, ImpactProbeMeasuresTheWallsRestitution) {
 // An oblique impact that slides throughout (tangential approach 3 m/s,
 // above 7/2 mu (1 + e) = 1.37 times the normal 1 m/s at mu 0.3): the
 // tangential over the normal change of velocity is mu, Coulomb's law
-// integrated over the impact. At dt = tc/1700 the first-order error is
-// about 0.1 %: 0.5 % holds for each mu, and a friction law that did not
+// integrated over the impact. At dt = tc/1700 a first-order error would
+// be about 0.1 %: 0.5 % holds for each mu, and a friction law that did not
 // scale with the normal force, or stuck, would miss.
 TEST_F(SceneFile, ImpactProbeMeasuresTheSlidingImpulse) {
   for (const double mu : {0.1, 0.3}) {
