@@ -98,7 +98,7 @@ ContactLaw hertz() {
   return l;
 }
 
-// Terms: tangential, cohesion, rolling, onset.
+// Terms: tangential, cohesion, rolling, onset, central dashpot.
 BENCHMARK_CAPTURE(BM_PairKernel, linear_normal_only, linear(0, 0, 0), ContactTerms{false, false, false, false});
 BENCHMARK_CAPTURE(BM_PairKernel, linear_friction, linear(0.3, 0, 0), ContactTerms{true, false, false, false});
 BENCHMARK_CAPTURE(BM_PairKernel, linear_friction_cohesion, linear(0.3, 1e-5, 0), ContactTerms{true, true, false, false});
@@ -106,6 +106,11 @@ BENCHMARK_CAPTURE(BM_PairKernel, linear_full_law, linear(0.3, 1e-5, 1e-5), Conta
 BENCHMARK_CAPTURE(BM_PairKernel, linear_full_law_onset, linear(0.3, 1e-5, 1e-5), ContactTerms{true, true, true, true});
 BENCHMARK_CAPTURE(BM_PairKernel, linear_friction_onset, linear(0.3, 0, 0), ContactTerms{true, false, false, true});
 BENCHMARK_CAPTURE(BM_PairKernel, hertz_friction_onset, hertz(), ContactTerms{true, false, false, true});
+BENCHMARK_CAPTURE(BM_PairKernel, linear_friction_onset_central, linear(0.3, 0, 0),
+                  ContactTerms{true, false, false, true, true});
+BENCHMARK_CAPTURE(BM_PairKernel, linear_full_law_onset_central, linear(0.3, 1e-5, 1e-5),
+                  ContactTerms{true, true, true, true, true});
+BENCHMARK_CAPTURE(BM_PairKernel, hertz_friction_onset_central, hertz(), ContactTerms{true, false, false, true, true});
 
 }  // namespace
 

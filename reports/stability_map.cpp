@@ -58,6 +58,9 @@ std::optional<double> critical_dt_at(const std::string& scene_text, double stiff
   try {
     YAML::Node root = YAML::Load(scene_text);
     root["contact"]["stiffness"] = stiffness;
+    // The limit of the law alone: dt: auto, which run_above_critical_dt
+    // (set in a stability study's scenes) may not accompany.
+    root["time"].remove("run_above_critical_dt");
     root["time"]["dt"] = "auto";
     return stability_figures(scene_from_yaml(root, "(stored scene)", "")).critical_dt;
   } catch (const std::exception&) {

@@ -18,12 +18,13 @@ namespace {
 
 using namespace pneumap::test;
 
-// Table 1 but for the spring, a settling bed of 200; dt as stored.
+// Table 1 but for the spring, a settling bed of 200; dt as stored, with
+// run_above_critical_dt as studies/stability-map.yaml stores it.
 std::string stored_scene(double stiffness, double dt) {
   return fmt::format(
       "pipe: {{orientation: horizontal, length: 0.1, diameter: 0.04}}\n"
       "particles: {{count: 200, init: block}}\ncontact: {{stiffness: {}}}\n"
-      "time: {{duration: 0.005, dt: {}}}\noutput: {{every: 0.001}}\n",
+      "time: {{duration: 0.005, dt: {}, run_above_critical_dt: true}}\noutput: {{every: 0.001}}\n",
       stiffness, dt);
 }
 

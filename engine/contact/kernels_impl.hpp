@@ -65,6 +65,7 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
 
   for (int i = 0; i < n; ++i) {
     const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], wi = w[i];
+    const double axi = Central ? ax_last[i] : 0.0, ayi = Central ? ay_last[i] : 0.0;
     double fxi = 0, fyi = 0, tqi = 0, rolli = 0;
     for (int k = first[i]; k < first[i + 1]; ++k) {
       const int j = partner[k];
@@ -73,7 +74,10 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
       const double dy = y[j] - yi;
       const double r2 = dx * dx + dy * dy;
       if (r2 >= contact2) {
-        if constexpr (Tangential) hist[k] = 0.0;  // the contact has ended: history goes with it
+        // The contact has ended: its history goes with it (stored only when
+        // set, so that the pairs that never touch leave their lines clean).
+        if constexpr (Tangential)
+          if (hist[k] != 0.0) hist[k] = 0.0;
         if constexpr (Remember) {
           if (f_last[k] != 0.0) {
             if constexpr (Onset) {
@@ -82,7 +86,7 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
               const double vn = (vxi - vx[j]) * nx + (vyi - vy[j]) * ny;
               CentralDashpot central;
               if constexpr (Central)
-                central = central_dashpot(vn, (ax_last[i] - ax_last[j]) * nx + (ay_last[i] - ay_last[j]) * ny,
+                central = central_dashpot(vn, (axi - ax_last[j]) * nx + (ayi - ay_last[j]) * ny,
                                           f_last[k], half_dt, c.m_eff);
               const double fn = release_tail<Law, Central>(law, r - contact, vn, dt, central);
               fxi -= fn * nx;
@@ -119,7 +123,7 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
       }
       CentralDashpot central;
       if constexpr (Central)
-        central = central_dashpot(vn, (ax_last[i] - ax_last[j]) * nx + (ay_last[i] - ay_last[j]) * ny, f_last[k],
+        central = central_dashpot(vn, (axi - ax_last[j]) * nx + (ayi - ay_last[j]) * ny, f_last[k],
                                   half_dt, c.m_eff);
       double xi_t = 0.0;
       if constexpr (Tangential) xi_t = hist[k];
