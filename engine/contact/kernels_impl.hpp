@@ -230,12 +230,10 @@ void wall_contacts(Particles& p, const NeighbourList& nl, const ContactContext& 
     const double vxi = p.vx[i], vyi = p.vy[i], wi = p.omega[i];
     const double axl = Central ? p.ax_last[i] : 0.0, ayl = Central ? p.ay_last[i] : 0.0;
     double fx = 0, fy = 0, tq = 0, roll = 0;
-    double unused = 0.0;
     auto touch = [&](int wall, double gap, double nx, double ny) {
-      double& f_last = (Onset || Central) ? p.wall_normal_force[wall][i] : unused;
-      wall_contact<Law, Tangential, Cohesion, Rolling, Onset, Central>(law, R, dt, gap, nx, ny, vxi, vyi, wi, axl,
-                                                                       ayl, p.wall_history[wall][i], f_last, fx, fy,
-                                                                       tq, roll, max_overlap, sliding);
+      wall_contact<Law, Tangential, Cohesion, Rolling, Onset, Central>(
+          law, R, dt, gap, nx, ny, vxi, vyi, wi, axl, ayl, p.wall_history[wall][i], p.wall_normal_force[wall][i],
+          fx, fy, tq, roll, max_overlap, sliding);
     };
     touch(0, yi, 0.0, -1.0);     // y = 0
     touch(1, D - yi, 0.0, 1.0);  // y = D
