@@ -123,7 +123,7 @@ BENCHMARK(BM_GasStep)->Arg(10)->Arg(30)->Unit(benchmark::kMicrosecond);
 struct Couplings {
   int nx, ny;
   std::vector<double> east, north, fixed;  // cell order i + nx j
-  std::vector<double> source;              // a continuity imbalance to remove, column order j + ny i
+  std::vector<double> source;              // a continuity imbalance to remove, cell order
 };
 
 Couplings pipe_couplings() {
@@ -148,7 +148,7 @@ Couplings pipe_couplings() {
       if (i + 1 < g.nx) c.east[k] = coupling(0.5 * (e + bed_porosity(g, i + 1, j, 0.0)));
       if (i + 1 == g.nx) c.fixed[k] = 2 * coupling(e);
       if (j + 1 < g.ny) c.north[k] = coupling(0.5 * (e + bed_porosity(g, i, j + 1, 0.0)));
-      c.source[j + g.ny * i] = 1e-4 * std::sin(0.37 * k) * (1 + 10 * (e < 1));  // kg/(m s), rougher in the bed
+      c.source[k] = 1e-4 * std::sin(0.37 * k) * (1 + 10 * (e < 1));  // kg/(m s), rougher in the bed
     }
   return c;
 }
@@ -208,7 +208,7 @@ Eigen::SparseMatrix<double> assemble(const Couplings& c) {
 Eigen::VectorXd cell_order(const Couplings& c) {
   Eigen::VectorXd b(c.nx * c.ny);
   for (int j = 0; j < c.ny; ++j)
-    for (int i = 0; i < c.nx; ++i) b[i + c.nx * j] = c.source[j + c.ny * i];
+    for (int i = 0; i < c.nx; ++i) b[i + c.nx * j] = c.source[i + c.nx * j];
   return b;
 }
 
@@ -286,7 +286,7 @@ void BM_PressureAdiSolve(benchmark::State& state) {
     for (int i = 0; i < nx; ++i) {
       const int k = i + nx * j;
       diag[k] = c.fixed[k] + c.east[k] + c.north[k] + (i > 0 ? c.east[k - 1] : 0) + (j > 0 ? c.north[k - nx] : 0);
-      b[k] = c.source[j + ny * i];
+      b[k] = c.source[k];
     }
   const double bmax = *std::max_element(b.begin(), b.end(), [](double p, double q) { return std::abs(p) < std::abs(q); });
   const int m = std::max(nx, ny);

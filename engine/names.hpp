@@ -22,6 +22,8 @@ inline constexpr NameTable<Integrator, 2> integrator_names = {
     {{"verlet", Integrator::verlet}, {"velocity_verlet", Integrator::velocity_verlet}}};
 inline constexpr NameTable<DashpotVelocity, 2> dashpot_velocity_names = {
     {{"central", DashpotVelocity::central}, {"drift", DashpotVelocity::drift}}};
+inline constexpr NameTable<GasAlgorithm, 2> gas_algorithm_names = {
+    {{"piso", GasAlgorithm::piso}, {"simple", GasAlgorithm::simple}}};
 inline constexpr NameTable<InitKind, 4> init_names = {
     {{"block", InitKind::block}, {"random", InitKind::random}, {"list", InitKind::list}, {"file", InitKind::file}}};
 

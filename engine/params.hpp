@@ -11,6 +11,7 @@
 
 #include "engine/coupling/drag_law.hpp"
 #include "engine/coupling/porosity_kernel.hpp"
+#include "engine/gas/gas_solver.hpp"
 
 namespace pneumap {
 
@@ -88,6 +89,8 @@ struct GasParams {
   // not after max_iterations makes the run unstable.
   double tolerance = 1e-6;
   int max_iterations = 500;
+  // The pressure-velocity coupling of an outer iteration (gas_solver.hpp).
+  GasAlgorithm algorithm = GasAlgorithm::piso;
 };
 
 struct TimeParams {

@@ -76,7 +76,7 @@ Simulation::Simulation(const SceneParams& scene, const std::vector<ParticleInit>
     grid.nx = static_cast<int>(std::lround(scene.pipe.length / grid.h));
     grid.ny = static_cast<int>(std::lround(scene.pipe.diameter / grid.h));
     grid.thickness = scene.pipe.thickness;
-    GasSettings gs;
+    GasSettings gs = GasSettings::relaxed_for(scene.gas.algorithm);
     gs.density = scene.gas.density;
     gs.viscosity = scene.gas.viscosity;
     gs.inlet_velocity = scene.gas.velocity;

@@ -189,16 +189,31 @@ TEST(Extreme, Gas60MetresPerSecondWithFluidDtAutoRuns) {
   EXPECT_GT(number_of(o.summary, "kinetic_energy"), 1e-2);
 }
 
-// CFL 10 at the inlet: the first fluid step diverges. The run stops as
-// unstable, and the watch keeps the step's infinite residual out of
-// summary.json (where it was written as "max_momentum_residual": null).
+// CFL 10 at the inlet: under SIMPLE the first fluid step diverges. The
+// run stops as unstable, and the watch keeps the step's infinite residual
+// out of summary.json (where it was written as "max_momentum_residual":
+// null). (PISO, the default, stays finite there: the next test.)
 TEST(Extreme, GasStepThatDivergesStopsWithFiniteFigures) {
+  Scene s;
+  s.gas = "  velocity: 40\n  start: 0.0\n  algorithm: simple\n";
+  s.time = "  duration: 0.02\n  fluid_dt: 1.0e-3\n";
+  TempDir dir;
+  const Outcome o = run_sim(dir, s.yaml());
+  expect_unstable(o, 0.02, "non-finite gas");
+  EXPECT_TRUE(std::isfinite(stability_number(o.summary, "max_momentum_residual")));
+}
+
+// The same step under PISO converges to a flow far beyond the CFL the
+// first-order time step can carry: stopped as unstable for that, with
+// finite figures.
+TEST(Extreme, GasStepFarAboveItsCflStopsUnderPiso) {
   Scene s;
   s.gas = "  velocity: 40\n  start: 0.0\n";
   s.time = "  duration: 0.02\n  fluid_dt: 1.0e-3\n";
   TempDir dir;
   const Outcome o = run_sim(dir, s.yaml());
-  expect_unstable(o, 0.02, "non-finite gas");
+  expect_unstable(o, 0.02, "fluid CFL");
+  EXPECT_GT(stability_number(o.summary, "max_cfl"), 2.0);
   EXPECT_TRUE(std::isfinite(stability_number(o.summary, "max_momentum_residual")));
 }
 

@@ -9,8 +9,9 @@ namespace pneumap::gas_detail {
 namespace {
 
 // One vector register of doubles (8 with AVX-512, 4 with AVX, else 2). A
-// block row is ld doubles (ld a multiple of 8, rows padded with zeros), so
-// the kernels below are whole-register arithmetic whatever ny is.
+// block row is ld doubles (ny rounded up to whole registers, rows padded
+// with zeros), so the kernels below are whole-register arithmetic
+// whatever ny is.
 #if defined(__AVX512F__)
 constexpr int kWidth = 8;
 #elif defined(__AVX__)
@@ -19,8 +20,8 @@ constexpr int kWidth = 4;
 constexpr int kWidth = 2;
 #endif
 typedef double Lane __attribute__((vector_size(kWidth * sizeof(double))));
-// Every row starts on a 64-byte boundary (AlignedDoubles, ld a multiple
-// of 8), so every register's worth is aligned.
+// Every row starts on a register boundary (AlignedDoubles starts on 64
+// bytes, ld is whole registers), so every register's worth is aligned.
 inline Lane load(const double* p) {
   Lane v;
   std::memcpy(&v, std::assume_aligned<sizeof(Lane)>(p), sizeof v);
@@ -28,8 +29,8 @@ inline Lane load(const double* p) {
 }
 inline void store(double* p, Lane v) { std::memcpy(std::assume_aligned<sizeof(Lane)>(p), &v, sizeof v); }
 
-// The kernels, for LANES = ld/8 known at compile time (0: the runtime ld).
-// l runs over the registers of a row, kWidth doubles each.
+// The kernels, for LANES = ld/kWidth registers known at compile time (0:
+// the runtime ld). l runs over the registers of a row.
 template <int LANES>
 struct Blocks {
   // S_i = T_i - E_{i-1} G_{i-1} E_{i-1} written over G (ny rows of ld),
@@ -40,7 +41,7 @@ struct Blocks {
   // the whole-row loads that follow. Returns false on a non-positive pivot.
   static bool schur_inverse(double* G, const double* G_prev, const double* t_diag, const double* t_north,
                             const double* e_prev, const double* units, int ny, int ld_runtime) {
-    const int ld = LANES > 0 ? 8 * LANES : ld_runtime;
+    const int ld = LANES > 0 ? kWidth * LANES : ld_runtime;
     const int lanes = ld / kWidth;
     for (int j = 0; j < ny; ++j) {
       double* g = G + ld * j;
@@ -83,7 +84,7 @@ struct Blocks {
   // accumulators per lane to halve the dependency chain.
   static void multiply_add(const double* G, const double* in, const double* base, double* out, int ny,
                            int ld_runtime) {
-    const int ld = LANES > 0 ? 8 * LANES : ld_runtime;
+    const int ld = LANES > 0 ? kWidth * LANES : ld_runtime;
     const int lanes = ld / kWidth;
     for (int l = 0; l < lanes; ++l) {
       Lane even = base ? load(base + kWidth * l) : Lane{}, odd = Lane{};
@@ -100,7 +101,7 @@ struct Blocks {
 
 }  // namespace
 
-PressureCorrection::PressureCorrection(int nx, int ny) : nx_(nx), ny_(ny), ld_((ny + 7) / 8 * 8) {
+PressureCorrection::PressureCorrection(int nx, int ny) : nx_(nx), ny_(ny), ld_((ny + kWidth - 1) / kWidth * kWidth) {
   const std::size_t n = static_cast<std::size_t>(nx) * ny;
   a_east.assign(n, 0.0);
   a_north.assign(n, 0.0);
@@ -126,21 +127,27 @@ double PressureCorrection::coupling_north(int c) const {
 }
 
 void PressureCorrection::factorize() {
-  switch (ld_) {
-    case 8: factorize_with<1>(); break;
-    case 16: factorize_with<2>(); break;
-    case 24: factorize_with<3>(); break;
-    case 32: factorize_with<4>(); break;
+  switch (ld_ / kWidth) {
+    case 1: factorize_with<1>(); break;
+    case 2: factorize_with<2>(); break;
+    case 3: factorize_with<3>(); break;
+    case 4: factorize_with<4>(); break;
+    case 5: factorize_with<5>(); break;
+    case 6: factorize_with<6>(); break;
+    case 8: factorize_with<8>(); break;
     default: factorize_with<0>(); break;
   }
 }
 
 void PressureCorrection::solve(const std::vector<double>& b, std::vector<double>& x) {
-  switch (ld_) {
-    case 8: solve_with<1>(b, x); break;
-    case 16: solve_with<2>(b, x); break;
-    case 24: solve_with<3>(b, x); break;
-    case 32: solve_with<4>(b, x); break;
+  switch (ld_ / kWidth) {
+    case 1: solve_with<1>(b, x); break;
+    case 2: solve_with<2>(b, x); break;
+    case 3: solve_with<3>(b, x); break;
+    case 4: solve_with<4>(b, x); break;
+    case 5: solve_with<5>(b, x); break;
+    case 6: solve_with<6>(b, x); break;
+    case 8: solve_with<8>(b, x); break;
     default: solve_with<0>(b, x); break;
   }
 }
@@ -175,29 +182,33 @@ void PressureCorrection::solve_with(const std::vector<double>& b, std::vector<do
   const int pin_i = pinned >= 0 ? pinned % nx : -1;
   // Forward: y_i = G_i (b_i + E_{i-1} y_{i-1}).
   for (int i = 0; i < nx; ++i) {
-    const double* bi = b.data() + static_cast<std::size_t>(i) * ny;
+    const double* bi = b.data() + i;  // the column's cells, nx apart
     double* y = forward_.data() + static_cast<std::size_t>(i) * ld;
     if (i > 0) {
       const double* e = east_.data() + static_cast<std::size_t>(i - 1) * ld;
       const double* prev = y - ld;
-      for (int j = 0; j < ny; ++j) r[j] = bi[j] + e[j] * prev[j];
+      for (int j = 0; j < ny; ++j) r[j] = bi[nx * j] + e[j] * prev[j];
     } else {
-      for (int j = 0; j < ny; ++j) r[j] = bi[j];
+      for (int j = 0; j < ny; ++j) r[j] = bi[nx * j];
     }
     if (i == pin_i) r[pinned / nx] = 0.0;
     Blocks<LANES>::multiply_add(inverse_.data() + static_cast<std::size_t>(i) * ny * ld, r, nullptr, y, ny, ld);
   }
   // Backward: x_i = y_i + G_i E_i x_{i+1}.
+  // The column just solved stays in t (its cells are nx apart in x).
   double* t = column_.data();
-  double* xl = x.data() + static_cast<std::size_t>(nx - 1) * ny;
-  for (int j = 0; j < ny; ++j) xl[j] = forward_[static_cast<std::size_t>(nx - 1) * ld + j];
+  const double* yl = forward_.data() + static_cast<std::size_t>(nx - 1) * ld;
+  for (int j = 0; j < ny; ++j) {
+    t[j] = yl[j];
+    x[(nx - 1) + static_cast<std::size_t>(nx) * j] = t[j];
+  }
   for (int i = nx - 2; i >= 0; --i) {
-    double* xi = x.data() + static_cast<std::size_t>(i) * ny;
     const double* e = east_.data() + static_cast<std::size_t>(i) * ld;
-    for (int j = 0; j < ny; ++j) r[j] = e[j] * xi[ny + j];
+    for (int j = 0; j < ny; ++j) r[j] = e[j] * t[j];
     Blocks<LANES>::multiply_add(inverse_.data() + static_cast<std::size_t>(i) * ny * ld, r,
                              forward_.data() + static_cast<std::size_t>(i) * ld, t, ny, ld);
-    for (int j = 0; j < ny; ++j) xi[j] = t[j];
+    double* xi = x.data() + i;
+    for (int j = 0; j < ny; ++j) xi[static_cast<std::size_t>(nx) * j] = t[j];
   }
 }
 

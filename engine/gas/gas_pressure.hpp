@@ -58,8 +58,9 @@ class PressureCorrection {
 
   void factorize();
   bool ok() const { return ok_; }
-  // x = A^-1 b. Both in column order, index j + ny i (a column's cells
-  // contiguous, as the blocks want them); b and x may not alias.
+  // x = A^-1 b. Both in cell order, index i + nx j, as the gas solver's
+  // fields (the blocks gather each column's cells as they go); b and x
+  // may not alias.
   void solve(const std::vector<double>& b, std::vector<double>& x);
 
  private:
@@ -69,7 +70,7 @@ class PressureCorrection {
   template <int LANES> void solve_with(const std::vector<double>& b, std::vector<double>& x);
 
   int nx_, ny_;
-  int ld_;                        // ny rounded up to whole vector registers
+  int ld_;                        // ny rounded up to whole vector registers (ld_lanes of them)
   AlignedDoubles east_;      // E_i: a_east with the pinned cell cut out, ld per column
   AlignedDoubles inverse_;   // G_i: ny rows of ld, block i at i ny ld
   AlignedDoubles forward_;   // y_i of the forward sweep, ld per column

@@ -16,7 +16,10 @@
 //         row; the cavity adds one along every column, gas_lines.hpp),
 //      c. the pressure correction p' that makes those velocities satisfy
 //         continuity exactly, solved directly (gas_pressure.hpp),
-//      d. u += d (p'_W - p'_E), p += relax_pressure p'.
+//      d. u += d (p'_W - p'_E), p += relax_pressure p';
+//      e. piso only: u += sum(a_nb u'_nb) / aP with the u' of d (the part
+//         of the velocity correction SIMPLE leaves out), then c and d
+//         again (Issa 1986's second corrector).
 // The velocities of 3d satisfy the discrete eq. (16) to round-off whatever
 // the momentum residual, so mass_imbalance() checks the discretisation,
 // not the convergence.
@@ -84,8 +87,8 @@ struct GasSolver::Work {
     const std::size_t nu = static_cast<std::size_t>(g.nx + 1) * g.ny;
     const std::size_t nv = static_cast<std::size_t>(g.nx) * (g.ny + 1);
     const std::size_t nc = static_cast<std::size_t>(g.nx) * g.ny;
-    for (auto* a : {&eps_u, &eps_u_old, &flux_u, &d_u, &u_prev}) a->assign(nu, 0.0);
-    for (auto* a : {&eps_v, &eps_v_old, &flux_v, &d_v, &v_prev}) a->assign(nv, 0.0);
+    for (auto* a : {&eps_u, &eps_u_old, &flux_u, &d_u, &u_prev, &du}) a->assign(nu, 0.0);
+    for (auto* a : {&eps_v, &eps_v_old, &flux_v, &d_v, &v_prev, &dv}) a->assign(nv, 0.0);
     for (auto* a : {&mass_source, &p_corr, &p_prev}) a->assign(nc, 0.0);
     p_outlet.assign(g.ny, 0.0);
     zero_row.assign(g.nx + 1, 0.0);
@@ -106,6 +109,7 @@ struct GasSolver::Work {
   std::vector<double> zero_row;        // the missing neighbours of the first and last rows
   PressureCorrection pressure;
   std::vector<double> u_prev, v_prev, p_prev;  // the step before last, for the warm start
+  std::vector<double> du, dv;          // the last velocity correction d (p'_W - p'_E)
   bool have_history = false;
   double last_cfl = 0;
 };
@@ -449,13 +453,16 @@ double GasSolver::assemble_u() {
       row.aE[k] = row.aW[k] = row.aN[k] = row.aS[k] = 0;
       row.b[k] = row.sb[k];
     }
+    double row_residual = 0;
+#pragma omp simd reduction(+ : row_residual)
     for (int i = 1; i < nx; ++i) {
       const double Fe = 0.5 * (Fu[i] + Fu[i + 1]), Fw = 0.5 * (Fu[i - 1] + Fu[i]);
       const double Fnf = 0.5 * (Fn[i - 1] + Fn[i]), Fsf = 0.5 * (Fs[i - 1] + Fs[i]);
-      residual += complete(row, i, inv_alpha, std::max(-Fe, 0.0), std::max(Fw, 0.0), std::max(-Fnf, 0.0),
+      row_residual += complete(row, i, inv_alpha, std::max(-Fe, 0.0), std::max(Fw, 0.0), std::max(-Fnf, 0.0),
                            std::max(Fsf, 0.0), arm[i] * (pr[i - 1] - pr[i]), ur[i], ur[i + 1], ur[i - 1], uN[i],
                            uS[i]);
     }
+    residual += row_residual;
     if (pipe) {  // the outlet face: the ghost cell's u is u_P, no east coefficient
       const int i = nx;
       const double Fw = 0.5 * (Fu[i - 1] + Fu[i]);
@@ -502,10 +509,13 @@ double GasSolver::assemble_v() {
       return complete(row, i, inv_alpha, cE, std::max(Fw, 0.0), std::max(-Fnf, 0.0), std::max(Fsf, 0.0),
                       arm[i] * (ps[i] - pn[i]), vr[i], vE, vW, vr[i + nx], vr[i - nx]);
     };
-    for (int i = 1; i + 1 < nx; ++i) {
+    double row_residual = 0;
+#pragma omp simd reduction(+ : row_residual)
+    for (int i = 1; i < nx - 1; ++i) {
       const double Fe = 0.5 * (Fe_lo[i] + Fe_hi[i]);
-      residual += face(i, std::max(-Fe, 0.0), vr[i + 1], vr[i - 1]);
+      row_residual += face(i, std::max(-Fe, 0.0), vr[i + 1], vr[i - 1]);
     }
+    residual += row_residual;
     // x = 0: the boundary's v is 0, so the inflow's upwind coefficient
     // stays in aP only.
     residual += face(0, std::max(-0.5 * (Fe_lo[0] + Fe_hi[0]), 0.0), vr[1], 0.0);
@@ -554,22 +564,27 @@ void GasSolver::refactor_pressure_correction() {
 
 // Eq. (16) times rho over each cell, with the current fluxes:
 //   rho (eps - eps_old) h^2 / dt + sum over the faces of the outward flux.
-// Stores minus it, the source of the pressure correction (in its column
-// order, j + ny i); returns the largest |imbalance| (kg/(m s)).
+// Stores minus it, the source of the pressure correction; returns the
+// largest |imbalance| (kg/(m s)).
 double GasSolver::continuity_source(double dt) {
   Work& w = *work_;
   const int nx = grid_.nx, ny = grid_.ny, su = nx + 1;
   const double storage = settings_.density * grid_.h * grid_.h / dt;
   double largest = 0;
-  for (int j = 0; j < ny; ++j)
+  for (int j = 0; j < ny; ++j) {
+    const double* eps = porosity.data() + nx * j;
+    const double* eps_old = porosity_old_.data() + nx * j;
+    const double* Fu = w.flux_u.data() + su * j;  // face i is the cell's west, i + 1 its east
+    const double* Fs = w.flux_v.data() + nx * j;  // and the v faces below
+    const double* Fn = Fs + nx;                   // and above
+    double* source = w.mass_source.data() + nx * j;
+#pragma omp simd reduction(max : largest)
     for (int i = 0; i < nx; ++i) {
-      const int c = grid_.cell(i, j);
-      const int fu = i + su * j, fv = i + nx * j;
-      const double imbalance = storage * (porosity[c] - porosity_old_[c]) + w.flux_u[fu + 1] - w.flux_u[fu] +
-                               w.flux_v[fv + nx] - w.flux_v[fv];
-      w.mass_source[j + ny * i] = -imbalance;
+      const double imbalance = storage * (eps[i] - eps_old[i]) + Fu[i + 1] - Fu[i] + Fn[i] - Fs[i];
+      source[i] = -imbalance;
       largest = std::max(largest, std::abs(imbalance));
     }
+  }
   return largest;
 }
 
@@ -579,24 +594,84 @@ void GasSolver::correct() {
   Work& w = *work_;
   const int nx = grid_.nx, ny = grid_.ny, su = nx + 1;
   const bool pipe = settings_.boundary == GasBoundary::pipe;
-  const double* pc = w.p_corr.data();  // column order: cell (i, j) at j + ny i
   for (int j = 0; j < ny; ++j) {
+    const double* pc = w.p_corr.data() + nx * j;  // p' of the row's cells: face i has cell i-1 west, i east
+    const double* d = w.d_u.data() + su * j;
+    double* __restrict du = w.du.data() + su * j;  // the fixed faces' entries stay 0
+    double* __restrict ur = u.data() + su * j;
     for (int i = 1; i < nx; ++i) {
-      const int f = i + su * j;
-      u[f] += w.d_u[f] * (pc[j + ny * (i - 1)] - pc[j + ny * i]);
+      du[i] = d[i] * (pc[i - 1] - pc[i]);
+      ur[i] += du[i];
     }
-    if (pipe) u[nx + su * j] += w.d_u[nx + su * j] * pc[j + ny * (nx - 1)];  // p' = 0 beyond
+    if (pipe) {  // p' = 0 beyond the outlet
+      du[nx] = d[nx] * pc[nx - 1];
+      ur[nx] += du[nx];
+    }
   }
-  for (int i = 0; i < nx; ++i) {
-    const double* col = pc + ny * i;
-    for (int j = 1; j < ny; ++j) {
-      const int f = i + nx * j;
-      v[f] += w.d_v[f] * (col[j - 1] - col[j]);
+  for (int j = 1; j < ny; ++j) {
+    const double* ps = w.p_corr.data() + nx * (j - 1);  // the cells below the row's v faces
+    const double* pn = ps + nx;                         // and above
+    const double* d = w.d_v.data() + nx * j;
+    double* __restrict dv = w.dv.data() + nx * j;
+    double* __restrict vr = v.data() + nx * j;
+    for (int i = 0; i < nx; ++i) {
+      dv[i] = d[i] * (ps[i] - pn[i]);
+      vr[i] += dv[i];
     }
   }
   const double ap = settings_.relax_pressure;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) p[grid_.cell(i, j)] += ap * pc[j + ny * i];
+  const double* pc = w.p_corr.data();
+  for (std::size_t c = 0; c < p.size(); ++c) p[c] += ap * pc[c];
+}
+
+// PISO's second corrector, its first half: the velocity correction u' of
+// the last pressure correction moves each face's neighbours too, and the
+// momentum equations say by how much it moves the face itself:
+// u'_P = (sum(a_nb u'_nb) + arm (p'_W - p'_E)) / aP. SIMPLE keeps only the
+// pressure term; this adds the rest, with the coefficients of the
+// momentum solve (a fixed face has none, and its u' is 0).
+void GasSolver::neighbour_correction() {
+  Work& w = *work_;
+  const int nx = grid_.nx, ny = grid_.ny, su = nx + 1;
+  const FivePointSystem& mu = w.mom_u;
+  const double* du = w.du.data();
+  for (int j = 0; j < ny; ++j) {
+    const int row = su * j;
+    const double* aP = mu.aP.data() + row;
+    const double* aE = mu.aE.data() + row;
+    const double* aW = mu.aW.data() + row;
+    const double* aN = mu.aN.data() + row;
+    const double* aS = mu.aS.data() + row;
+    const double* d = du + row;
+    const double* dN = j + 1 < ny ? d + su : w.zero_row.data();  // no neighbour: its coefficient is 0
+    const double* dS = j > 0 ? d - su : w.zero_row.data();
+    double* ur = u.data() + row;
+    for (int i = 1; i < nx; ++i)
+      ur[i] += (aE[i] * d[i + 1] + aW[i] * d[i - 1] + aN[i] * dN[i] + aS[i] * dS[i]) / aP[i];
+    // The last face: the pipe outlet has no east neighbour; a cavity wall
+    // has no coefficients at all.
+    ur[nx] += (aW[nx] * d[nx - 1] + aN[nx] * dN[nx] + aS[nx] * dS[nx]) / aP[nx];
+  }
+  const FivePointSystem& mv = w.mom_v;
+  const double* dv = w.dv.data();
+  for (int j = 1; j < ny; ++j) {
+    const int row = nx * j;
+    for (int i = 0; i < nx; ++i) {
+      const int f = row + i;
+      const double east = i + 1 < nx ? mv.aE[f] * dv[f + 1] : 0.0;
+      const double west = i > 0 ? mv.aW[f] * dv[f - 1] : 0.0;
+      v[f] += (east + west + mv.aN[f] * dv[f + nx] + mv.aS[f] * dv[f - nx]) / mv.aP[f];
+    }
+  }
+}
+
+// Steps c and d: the pressure correction that makes the velocities of the
+// current fluxes satisfy continuity (continuity_source has stored its
+// source), and the correction itself.
+void GasSolver::pressure_correction() {
+  Work& w = *work_;
+  w.pressure.solve(w.mass_source, w.p_corr);
+  correct();
 }
 
 GasStepReport GasSolver::step(double dt) {
@@ -626,8 +701,13 @@ GasStepReport GasSolver::step(double dt) {
     if (refactor_at(it)) refactor_pressure_correction();
     mass_fluxes();
     const double rm = continuity_source(dt);
-    w.pressure.solve(w.mass_source, w.p_corr);
-    correct();
+    pressure_correction();
+    if (settings_.algorithm == GasAlgorithm::piso) {
+      neighbour_correction();
+      mass_fluxes();
+      continuity_source(dt);
+      pressure_correction();
+    }
 
     report.iterations = it + 1;
     report.mass_residual = rm / mass_scale;

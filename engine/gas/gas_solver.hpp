@@ -7,8 +7,9 @@
 //                                        + rho eps g - F              (17)
 //
 // First-order upwind convection, central diffusion, implicit Euler in
-// time, under-relaxed SIMPLE iterations until the mass and momentum
-// residuals fall below a tolerance.
+// time, outer iterations until the mass and momentum residuals fall below
+// a tolerance: SIMPLE's, or SIMPLE's with PISO's second pressure
+// corrector in each (Issa 1986; GasAlgorithm).
 //
 // Grid: nx x ny square cells of side h over [0, length] x [0, width].
 // Pressure, porosity and the interphase source live at cell centres
@@ -46,6 +47,19 @@ struct GasGrid {
 
 enum class GasBoundary { pipe, lid_driven_cavity };
 
+// The pressure-velocity coupling of one outer iteration.
+//   simple: one momentum solve, one pressure correction (Patankar 1980,
+//     6.7), under-relaxed.
+//   piso: the same, then PISO's second corrector (Issa 1986): the velocity
+//     correction the first one left out, sum(a_nb u'_nb) / aP, is added and
+//     a second pressure correction restores continuity. SIMPLE's error
+//     within an iteration is that neglected term (a_nb / aP is the
+//     convective CFL over 1 + CFL, about 0.2 in the pipe), so each outer
+//     iteration gains about its square; unrelaxed.
+// Both iterate to the same residuals (GasSettings::tolerance): the
+// converged fields are the same discrete solution.
+enum class GasAlgorithm { simple, piso };
+
 struct GasSettings {
   double density = 1.205;     // kg/m^3
   double viscosity = 1.8e-5;  // Pa s
@@ -66,14 +80,24 @@ struct GasSettings {
   // correction (which leaves continuity satisfied to round-off).
   double tolerance = 1e-6;
   int max_iterations = 500;
+  GasAlgorithm algorithm = GasAlgorithm::piso;
   // Patankar's under-relaxation of u and v, and of the pressure correction.
   // Measured on the 250 x 10 pipe with a creeping bed at fluid_dt 1e-4
-  // (bench/gas_step.cpp): 6.5 iterations a step at 10 m/s, 11 at 30 m/s.
-  // The steady-state textbook pair 0.7 / 0.3 takes 18 and 27; 0.95 / 0.9,
-  // 5.1 at 10 m/s, slows to 30 at 30 m/s. A steady problem at large dt
-  // (the test cavity) wants a lighter pressure: 0.9 / 0.1 there.
-  double relax_velocity = 0.85;
-  double relax_pressure = 0.8;
+  // (bench/gas_step.cpp), iterations a step at 10 and 30 m/s: simple at
+  // 0.85 / 0.8, 6.3 and 11 (the textbook steady pair 0.7 / 0.3 takes 18
+  // and 27; 0.95 / 0.9, 5.1 at 10 m/s, slows to 30 at 30 m/s; unrelaxed,
+  // 5.8 and 127); piso unrelaxed, 4.1 and 7 (0.85 / 0.8: 6.4 and 10).
+  // A steady problem at large dt (the test cavity) wants a lighter
+  // pressure: 0.9 / 0.1 there. relaxed_for() gives each algorithm's pair.
+  double relax_velocity = 1.0;
+  double relax_pressure = 1.0;
+  static GasSettings relaxed_for(GasAlgorithm a) {
+    GasSettings s;
+    s.algorithm = a;
+    s.relax_velocity = a == GasAlgorithm::simple ? 0.85 : 1.0;
+    s.relax_pressure = a == GasAlgorithm::simple ? 0.8 : 1.0;
+    return s;
+  }
 };
 
 struct GasStepReport {
@@ -159,6 +183,8 @@ class GasSolver {
   void refactor_pressure_correction();
   double continuity_source(double dt);
   void correct();
+  void neighbour_correction();
+  void pressure_correction();
   double flux_scale() const;
   double momentum_scale() const;
 };

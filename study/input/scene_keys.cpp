@@ -21,7 +21,7 @@ const KeyList contact_keys = {"model", "stiffness", "tangential_stiffness", "you
 const KeyList linear_only_keys = {"stiffness", "tangential_stiffness"};
 const KeyList hertz_only_keys = {"youngs_modulus", "poisson_ratio", "reference_speed"};
 const KeyList gas_keys = {"density", "viscosity", "velocity", "start", "cell", "drag", "porosity",
-                          "pressure_gradient_force", "tolerance", "max_iterations"};
+                          "pressure_gradient_force", "tolerance", "max_iterations", "algorithm"};
 const KeyList time_keys = {"duration",   "dt",         "steps_per_collision", "run_above_critical_dt",
                             "fluid_dt",   "fluid_cfl",  "integrator",          "contact_onset",
                             "dashpot_velocity"};
@@ -170,6 +170,7 @@ void SceneReader::read_gas(const Section& gas, SceneParams& s) {
   read(gas, "pressure_gradient_force", g.pressure_gradient_force);
   read(gas, "tolerance", g.tolerance, Range::positive);
   read_count(gas, "max_iterations", g.max_iterations);
+  read_choice(gas, "algorithm", gas_algorithm_names, g.algorithm);
 }
 
 // Returns the dt the scene gives, nullopt for auto (resolved later).

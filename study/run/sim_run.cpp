@@ -71,6 +71,7 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
   if (const Coupling* c = sim.coupling()) {
     j.field("drag", std::string(c->drag_law_name()));
     j.field("porosity", std::string(c->porosity_kernel_name()));
+    j.field("gas_algorithm", std::string(name_of(gas_algorithm_names, s.gas.algorithm)));
   }
   j.end_object();
   j.field("integrator", std::string(name_of(integrator_names, s.time.integrator)));
