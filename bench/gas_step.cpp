@@ -101,6 +101,7 @@ void BM_GasStep(benchmark::State& state) {
     gas.step(kDt);
   }
   long iterations = 0, steps = 0, unconverged = 0;
+  const long factorised_before = gas.factorisations(), kept_before = gas.unextrapolated_starts();
   for (auto _ : state) {
     state.PauseTiming();
     feed_bed(gas, t);
@@ -116,6 +117,8 @@ void BM_GasStep(benchmark::State& state) {
   state.counters["time_per_iteration"] =
       benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["unconverged_steps"] = static_cast<double>(unconverged);
+  state.counters["unextrapolated_starts"] = static_cast<double>(gas.unextrapolated_starts() - kept_before) / steps;
+  state.counters["factorisations_per_step"] = static_cast<double>(gas.factorisations() - factorised_before) / steps;
 }
 BENCHMARK(BM_GasStep)->Arg(10)->Arg(30)->Unit(benchmark::kMicrosecond);
 

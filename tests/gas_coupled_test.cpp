@@ -145,18 +145,25 @@ TEST(GasCoupled, FluidisedBedPressureDropCarriesItsWeight) {
   EXPECT_NEAR(on.drop, expected, 0.03 * expected);
 }
 
-// The statement itself, for a bed with room to move: in a 3 m pipe
-// the walls' share and the particles' momentum change over 1-2 s are
-// small (measured -42 Pa and +9 Pa together with it, of 1165), and the
-// time-averaged drop is the bed's weight over A plus the gas column to
-// 3 %, the size those terms can reach over a one-second window.
+// The statement itself, for a bed with room to move (a 3 m pipe,
+// 1-2 s): the time-averaged drop is the bed's weight over A plus the gas
+// column, less what the walls carry and the particles' momentum change
+// over the window. Those two are not small over one second of a slugging
+// bed, and they vary from one realisation to the next: together -4, -54,
+// -86 and +134 Pa of 1165 (the walls -69, -39, -29 and -119 of them) in
+// four runs whose gas solves differ only within their tolerance (SIMPLE;
+// PISO, with and without the kept factorisation and the start choice),
+// each with the drop matching the balance with them to 0.5 %. So the
+// window is not assumed stationary: the balance with every term is exact
+// but for the viscous wall shear (12 mu U / D^2 L ~ 0.4 Pa, 0.04 %), 1 %.
 TEST(GasCoupled, FreelyFluidisedBedDropIsItsWeightOverTheCrossSection) {
   const BedFigures bed = fluidised_bed(true, 3.0, 1.0, 2.0);
-  const double expected = bed.weight + bed.gas_column;
-  std::printf("freely fluidised bed (3 m pipe, 1-2 s): drop %.1f Pa; W/A + gas column %.1f Pa (walls carry %.1f, "
-              "particle momentum and walls %.1f)\n",
-              bed.drop, expected, bed.walls, bed.momentum);
-  EXPECT_NEAR(bed.drop, expected, 0.03 * expected);
+  const double weight = bed.weight + bed.gas_column;
+  const double expected = weight + bed.momentum + bed.gas_inertia;
+  std::printf("freely fluidised bed (3 m pipe, 1-2 s): drop %.1f Pa; W/A + gas column %.1f Pa; walls carry %.1f, "
+              "particle momentum and walls %.1f, gas inertia %.1f: balance %.1f Pa\n",
+              bed.drop, weight, bed.walls, bed.momentum, bed.gas_inertia, expected);
+  EXPECT_NEAR(bed.drop, expected, 0.01 * weight);
 }
 
 TEST(GasCoupled, FluidisedBedWithoutPressureForceCarriesDragOverPorosity) {

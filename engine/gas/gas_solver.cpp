@@ -42,13 +42,22 @@ namespace {
 
 // The pressure-correction matrix holds SIMPLE's d = eps h / aP of the
 // momentum equations. aP changes little within a fluid step (the transient
-// rho eps h^2/dt dominates it in the pipe), so the matrix is factorised at
-// the first iteration of a step and refreshed only when a step runs long
-// (16, 32, 64, ... iterations: a steady cavity). The same d corrects the
-// velocities, so continuity still holds exactly with a slightly stale d.
+// rho eps h^2/dt dominates it in the pipe), so the matrix is looked at the
+// first iteration of a step and refreshed when a step runs long (16, 32,
+// 64, ... iterations: a steady cavity).
 bool refactor_at(int iteration) {
   return iteration == 0 || (iteration >= 16 && (iteration & (iteration - 1)) == 0);
 }
+
+// At a step's first iteration the last factorisation is kept while every
+// coupling rho eps_f h d is within this fraction of the one it holds; the
+// velocities are then corrected with the d that the kept coupling implies
+// at today's eps_f, so continuity still holds exactly. Any d gives the
+// same converged solution (p' is 0 there); d only sets how fast SIMPLE
+// gets there, and SIMPLE's d is itself off by the neighbour share it
+// neglects (a_nb / aP, about 20 % in the pipe): a d within 5 % of the
+// current one costs no measurable iterations (bench/gas_step.cpp).
+constexpr double kCouplingDrift = 0.05;
 
 // Where a point falls between interpolation nodes: between node lo and
 // lo + 1, at fraction t.
@@ -112,6 +121,9 @@ struct GasSolver::Work {
   std::vector<double> du, dv;          // the last velocity correction d (p'_W - p'_E)
   bool have_history = false;
   double last_cfl = 0;
+  bool factorised = false;   // the pressure correction holds a factorisation
+  long factorisations = 0;
+  long unextrapolated_starts = 0;  // steps that started from the last step's fields
 };
 
 GasSolver::GasSolver(const GasGrid& grid, const GasSettings& settings) : grid_(grid), settings_(settings) {
@@ -188,14 +200,22 @@ double GasSolver::momentum_scale() const {
 }
 
 // The first iterate of a step: the last two steps extrapolated linearly in
-// time. In a developed flow the fields drift smoothly with the bed, and
-// this start takes about two SIMPLE iterations off each step. Only while
-// the steps resolve the motion (the last step's CFL at most 1): a step of
-// many transit times is nearly a steady solve, and its fields are the
-// better guess for the next.
+// time. Where the fields drift smoothly with the bed (the bench's creeping
+// bed) this start takes about two iterations off each step; where the
+// particles' porosity jumps from cell to cell, the last step's fields
+// carry that step's jumps and doubling them is worse than keeping them
+// (step() then takes the fields as they are: whichever of the two has the
+// smaller momentum residual). Only while the steps resolve the motion
+// (the last step's CFL at most 1): a step of many transit times is nearly
+// a steady solve, and its fields are the better guess for the next.
+bool GasSolver::extrapolates() const {
+  const Work& w = *work_;
+  return w.have_history && last_dt_ > 0 && w.last_cfl <= 1.0;
+}
+
 void GasSolver::warm_start(double dt) {
   Work& w = *work_;
-  if (w.have_history && last_dt_ > 0 && w.last_cfl <= 1.0) {
+  if (extrapolates()) {
     const double r = dt / last_dt_;
     for (std::size_t f = 0; f < u.size(); ++f) u[f] += r * (u[f] - w.u_prev[f]);
     for (std::size_t f = 0; f < v.size(); ++f) v[f] += r * (v[f] - w.v_prev[f]);
@@ -531,7 +551,9 @@ double GasSolver::assemble_v() {
 
 // The couplings of the pressure-correction equation: a face passes
 // rho eps_f h d (p'_P - p'_nb) of mass for a pressure-correction jump.
-void GasSolver::refactor_pressure_correction() {
+// Cell c's east coupling is that of u face (i + 1, j) (the outlet's is
+// a_fixed), its north one that of v face (i, j + 1).
+void GasSolver::refactor_pressure_correction(bool may_keep) {
   Work& w = *work_;
   PressureCorrection& pc = w.pressure;
   const int nx = grid_.nx, ny = grid_.ny, su = nx + 1;
@@ -549,6 +571,28 @@ void GasSolver::refactor_pressure_correction() {
       const int f = i + nx * j;
       w.d_v[f] = w.eps_v[f] * h / w.mom_v.aP[f];
     }
+  bool keep = may_keep && w.factorised && pc.ok();
+  auto close = [](double now, double held) { return std::abs(now - held) <= kCouplingDrift * held; };
+  for (int j = 0; j < ny && keep; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int c = grid_.cell(i, j);
+      const int fe = (i + 1) + su * j, fn = i + nx * (j + 1);
+      const double east = rh * w.eps_u[fe] * w.d_u[fe];
+      const bool ok = (i + 1 < nx ? close(east, pc.a_east[c]) : !pipe || close(east, pc.a_fixed[c])) &&
+                      (j + 1 == ny || close(rh * w.eps_v[fn] * w.d_v[fn], pc.a_north[c]));
+      keep = keep && ok;
+    }
+  if (keep) {  // the d of the kept couplings at today's face porosities
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const int c = grid_.cell(i, j);
+        const int fe = (i + 1) + su * j, fn = i + nx * (j + 1);
+        if (i + 1 < nx) w.d_u[fe] = pc.a_east[c] / (rh * w.eps_u[fe]);
+        else if (pipe) w.d_u[fe] = pc.a_fixed[c] / (rh * w.eps_u[fe]);
+        if (j + 1 < ny) w.d_v[fn] = pc.a_north[c] / (rh * w.eps_v[fn]);
+      }
+    return;
+  }
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const int c = grid_.cell(i, j);
@@ -560,6 +604,8 @@ void GasSolver::refactor_pressure_correction() {
       pc.a_north[c] = j + 1 < ny ? rh * w.eps_v[fn] * w.d_v[fn] : 0.0;
     }
   pc.factorize();
+  w.factorised = true;
+  ++w.factorisations;
 }
 
 // Eq. (16) times rho over each cell, with the current fluxes:
@@ -682,23 +728,38 @@ GasStepReport GasSolver::step(double dt) {
   }
   u_old_ = u;
   v_old_ = v;
-  warm_start(dt);
-  last_dt_ = dt;
   face_porosities();
   prepare_momentum(dt);
+  // The residual of the fields as the last step left them, to weigh the
+  // extrapolated start against (warm_start).
+  double unextrapolated = -1;
+  if (extrapolates()) {
+    mass_fluxes();
+    unextrapolated = assemble_u() + assemble_v();
+  }
+  warm_start(dt);
+  last_dt_ = dt;
   const double mass_scale = flux_scale(), mom_scale = momentum_scale();
   const bool pipe = settings_.boundary == GasBoundary::pipe;
 
   GasStepReport report;
   for (int it = 0; it < settings_.max_iterations; ++it) {
     mass_fluxes();
-    const double ru = assemble_u();
+    double ru = assemble_u(), rv = assemble_v();
+    if (it == 0 && unextrapolated >= 0 && unextrapolated < ru + rv) {
+      u = u_old_;  // the last step's fields are the better start
+      v = v_old_;
+      p = w.p_prev;
+      mass_fluxes();
+      ru = assemble_u();
+      rv = assemble_v();
+      ++w.unextrapolated_starts;
+    }
     w.mom_u.sweep_rows(u.data());
     if (!pipe) w.mom_u.sweep_columns(u.data());
-    const double rv = assemble_v();
     w.mom_v.sweep_rows(v.data());
     if (!pipe) w.mom_v.sweep_columns(v.data());
-    if (refactor_at(it)) refactor_pressure_correction();
+    if (refactor_at(it)) refactor_pressure_correction(it == 0);
     mass_fluxes();
     const double rm = continuity_source(dt);
     pressure_correction();
@@ -745,6 +806,9 @@ GasStepReport GasSolver::step(double dt) {
 }
 
 double GasSolver::mass_imbalance() const { return last_mass_imbalance_; }
+
+long GasSolver::factorisations() const { return work_->factorisations; }
+long GasSolver::unextrapolated_starts() const { return work_->unextrapolated_starts; }
 
 double GasSolver::pressure_drop() const {
   double first = 0, last = 0;

@@ -146,6 +146,13 @@ class GasSolver {
   double mass_imbalance() const;
   double inflow_rate() const;
 
+  // How many times the pressure correction has been factorised (a fluid
+  // step keeps the last factorisation while its couplings hold).
+  long factorisations() const;
+  // How many fluid steps started from the last step's fields rather than
+  // from their extrapolation (gas_solver.cpp, warm_start).
+  long unextrapolated_starts() const;
+
   // Fields. porosity, drag_x, drag_y are written by the coupling before
   // each step: drag is F of eq. (17), the force per unit volume (N/m^3)
   // that the gas exerts on the particles of a cell (eq. 18); the gas feels -F.
@@ -174,13 +181,14 @@ class GasSolver {
   double last_mass_imbalance_ = 0;
   std::unique_ptr<Work> work_;
 
+  bool extrapolates() const;
   void warm_start(double dt);
   void face_porosities();
   void prepare_momentum(double dt);
   void mass_fluxes();
   double assemble_u();
   double assemble_v();
-  void refactor_pressure_correction();
+  void refactor_pressure_correction(bool may_keep);
   double continuity_source(double dt);
   void correct();
   void neighbour_correction();
