@@ -29,16 +29,17 @@ struct FivePointSystem {
     for (auto* a : {&aP, &aE, &aW, &aN, &aS, &b, &P_, &Q_}) a->assign(n, 0.0);
   }
 
-  // Every row j solved along i; N/S neighbours from before the sweep.
-  void sweep_rows(double* x) {
+  // Every row j solved along i; N/S neighbours from before the sweep
+  // (cross_in_b: b holds their terms already).
+  void sweep_rows(double* x, bool cross_in_b = false) {
     double* P = P_.data();
     double* Q = Q_.data();
     for (int i = 0; i < ni; ++i) {
       for (int j = 0; j < nj; ++j) {  // independent rows: their chains interleave
         const int k = i + ni * j;
         double rhs = b[k];
-        if (j > 0) rhs += aS[k] * x[k - ni];
-        if (j + 1 < nj) rhs += aN[k] * x[k + ni];
+        if (!cross_in_b && j > 0) rhs += aS[k] * x[k - ni];
+        if (!cross_in_b && j + 1 < nj) rhs += aN[k] * x[k + ni];
         const double wP = i > 0 ? P[k - 1] : 0.0;
         const double wQ = i > 0 ? Q[k - 1] : 0.0;
         const double denom = 1.0 / (aP[k] - aW[k] * wP);

@@ -422,9 +422,12 @@ struct RowView {
 // under-relaxed (Patankar 6.8-2: aP/alpha x = sum(a_nb x_nb) + b
 // + (1 - alpha)/alpha aP x_prev). c*: upwind convection coefficients,
 // max(inflow through that face, 0). Returns |residual| of the unrelaxed
-// equation.
-inline double complete(const RowView& row, int k, double inv_alpha, double cE, double cW, double cN, double cS,
-                       double pressure_force, double x, double xE, double xW, double xN, double xS) {
+// equation. With cross_in_b (the pipe, whose lines are solved along the
+// rows only) b takes the N/S neighbours' terms at the iterate too, which
+// the row sweep would otherwise add itself (FivePointSystem::sweep_rows).
+inline double complete(const RowView& row, int k, double inv_alpha, bool cross_in_b, double cE, double cW,
+                       double cN, double cS, double pressure_force, double x, double xE, double xW, double xN,
+                       double xS) {
   const double aE = row.sE[k] + cE, aW = row.sW[k] + cW;
   const double aN = row.sN[k] + cN, aS = row.sS[k] + cS;
   const double aP = row.sP[k] + cE + cW + cN + cS;
@@ -436,7 +439,7 @@ inline double complete(const RowView& row, int k, double inv_alpha, double cE, d
   row.aW[k] = aW;
   row.aN[k] = aN;
   row.aS[k] = aS;
-  row.b[k] = b + (aPr - aP) * x;
+  row.b[k] = b + (aPr - aP) * x + (cross_in_b ? aN * xN + aS * xS : 0.0);
   return std::abs(r);
 }
 
@@ -478,7 +481,7 @@ double GasSolver::assemble_u() {
     for (int i = 1; i < nx; ++i) {
       const double Fe = 0.5 * (Fu[i] + Fu[i + 1]), Fw = 0.5 * (Fu[i - 1] + Fu[i]);
       const double Fnf = 0.5 * (Fn[i - 1] + Fn[i]), Fsf = 0.5 * (Fs[i - 1] + Fs[i]);
-      row_residual += complete(row, i, inv_alpha, std::max(-Fe, 0.0), std::max(Fw, 0.0), std::max(-Fnf, 0.0),
+      row_residual += complete(row, i, inv_alpha, pipe, std::max(-Fe, 0.0), std::max(Fw, 0.0), std::max(-Fnf, 0.0),
                            std::max(Fsf, 0.0), arm[i] * (pr[i - 1] - pr[i]), ur[i], ur[i + 1], ur[i - 1], uN[i],
                            uS[i]);
     }
@@ -486,7 +489,7 @@ double GasSolver::assemble_u() {
     if (pipe) {  // the outlet face: the ghost cell's u is u_P, no east coefficient
       const int i = nx;
       const double Fw = 0.5 * (Fu[i - 1] + Fu[i]);
-      residual += complete(row, i, inv_alpha, 0.0, std::max(Fw, 0.0), std::max(-Fn[nx - 1], 0.0),
+      residual += complete(row, i, inv_alpha, pipe, 0.0, std::max(Fw, 0.0), std::max(-Fn[nx - 1], 0.0),
                            std::max(Fs[nx - 1], 0.0), arm[i] * (pr[nx - 1] - w.p_outlet[j]), ur[i], 0.0, ur[i - 1],
                            uN[i], uS[i]);
     }
@@ -526,7 +529,7 @@ double GasSolver::assemble_v() {
     auto face = [&](int i, double cE, double vE, double vW) {
       const double Fnf = 0.5 * (Fv[i] + Fv[i + nx]), Fsf = 0.5 * (Fv[i - nx] + Fv[i]);
       const double Fw = 0.5 * (Fe_lo[i - 1] + Fe_hi[i - 1]);
-      return complete(row, i, inv_alpha, cE, std::max(Fw, 0.0), std::max(-Fnf, 0.0), std::max(Fsf, 0.0),
+      return complete(row, i, inv_alpha, pipe, cE, std::max(Fw, 0.0), std::max(-Fnf, 0.0), std::max(Fsf, 0.0),
                       arm[i] * (ps[i] - pn[i]), vr[i], vE, vW, vr[i + nx], vr[i - nx]);
     };
     double row_residual = 0;
@@ -755,9 +758,9 @@ GasStepReport GasSolver::step(double dt) {
       rv = assemble_v();
       ++w.unextrapolated_starts;
     }
-    w.mom_u.sweep_rows(u.data());
+    w.mom_u.sweep_rows(u.data(), pipe);
     if (!pipe) w.mom_u.sweep_columns(u.data());
-    w.mom_v.sweep_rows(v.data());
+    w.mom_v.sweep_rows(v.data(), pipe);
     if (!pipe) w.mom_v.sweep_columns(v.data());
     if (refactor_at(it)) refactor_pressure_correction(it == 0);
     mass_fluxes();
