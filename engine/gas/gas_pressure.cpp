@@ -113,8 +113,9 @@ PressureCorrection::PressureCorrection(int nx, int ny) : nx_(nx), ny_(ny), ld_((
   for (int k = 0; k < ny; ++k) units_[static_cast<std::size_t>(k) * ld_ + k] = 1.0;
   diag_.assign(ny, 0.0);
   north_.assign(ny, 0.0);
-  carry_.assign(ld_, 0.0);
+  carry_.assign(ld_);
   column_.assign(ld_);
+  gathered_.assign(static_cast<std::size_t>(nx) * ld_);
 }
 
 // A pinned cell is cut from its neighbours (its p' is 0); they keep the
@@ -178,35 +179,43 @@ void PressureCorrection::factorize_with() {
 template <int LANES>
 void PressureCorrection::solve_with(const std::vector<double>& b, std::vector<double>& x) {
   const int nx = nx_, ny = ny_, ld = ld_;
+  const int lanes = ld / kWidth;
+  // The source in column order, each column padded to whole registers
+  // (the padding stays 0): one pass of strided reads, off the chains below.
+  double* bc = gathered_.data();
+  for (int j = 0; j < ny; ++j) {
+    const double* row = b.data() + static_cast<std::size_t>(nx) * j;
+    for (int i = 0; i < nx; ++i) bc[static_cast<std::size_t>(i) * ld + j] = row[i];
+  }
+  if (pinned >= 0) bc[static_cast<std::size_t>(pinned % nx) * ld + pinned / nx] = 0.0;
+  // Forward: y_i = G_i (b_i + E_{i-1} y_{i-1}), whole registers (E's
+  // padding is 0, so is the padding of r).
   double* r = carry_.data();
-  const int pin_i = pinned >= 0 ? pinned % nx : -1;
-  // Forward: y_i = G_i (b_i + E_{i-1} y_{i-1}).
   for (int i = 0; i < nx; ++i) {
-    const double* bi = b.data() + i;  // the column's cells, nx apart
+    const double* bi = bc + static_cast<std::size_t>(i) * ld;
     double* y = forward_.data() + static_cast<std::size_t>(i) * ld;
     if (i > 0) {
       const double* e = east_.data() + static_cast<std::size_t>(i - 1) * ld;
       const double* prev = y - ld;
-      for (int j = 0; j < ny; ++j) r[j] = bi[nx * j] + e[j] * prev[j];
+      for (int l = 0; l < (LANES > 0 ? LANES : lanes); ++l)
+        store(r + kWidth * l, load(bi + kWidth * l) + load(e + kWidth * l) * load(prev + kWidth * l));
+      Blocks<LANES>::multiply_add(inverse_.data() + static_cast<std::size_t>(i) * ny * ld, r, nullptr, y, ny, ld);
     } else {
-      for (int j = 0; j < ny; ++j) r[j] = bi[nx * j];
+      Blocks<LANES>::multiply_add(inverse_.data(), bi, nullptr, y, ny, ld);
     }
-    if (i == pin_i) r[pinned / nx] = 0.0;
-    Blocks<LANES>::multiply_add(inverse_.data() + static_cast<std::size_t>(i) * ny * ld, r, nullptr, y, ny, ld);
   }
-  // Backward: x_i = y_i + G_i E_i x_{i+1}.
-  // The column just solved stays in t (its cells are nx apart in x).
+  // Backward: x_i = y_i + G_i E_i x_{i+1}. The column just solved stays in
+  // t; its cells go out to x (nx apart) off the chain.
   double* t = column_.data();
   const double* yl = forward_.data() + static_cast<std::size_t>(nx - 1) * ld;
-  for (int j = 0; j < ny; ++j) {
-    t[j] = yl[j];
-    x[(nx - 1) + static_cast<std::size_t>(nx) * j] = t[j];
-  }
+  for (int l = 0; l < (LANES > 0 ? LANES : lanes); ++l) store(t + kWidth * l, load(yl + kWidth * l));
+  for (int j = 0; j < ny; ++j) x[(nx - 1) + static_cast<std::size_t>(nx) * j] = t[j];
   for (int i = nx - 2; i >= 0; --i) {
     const double* e = east_.data() + static_cast<std::size_t>(i) * ld;
-    for (int j = 0; j < ny; ++j) r[j] = e[j] * t[j];
+    for (int l = 0; l < (LANES > 0 ? LANES : lanes); ++l)
+      store(r + kWidth * l, load(e + kWidth * l) * load(t + kWidth * l));
     Blocks<LANES>::multiply_add(inverse_.data() + static_cast<std::size_t>(i) * ny * ld, r,
-                             forward_.data() + static_cast<std::size_t>(i) * ld, t, ny, ld);
+                                forward_.data() + static_cast<std::size_t>(i) * ld, t, ny, ld);
     double* xi = x.data() + i;
     for (int j = 0; j < ny; ++j) xi[static_cast<std::size_t>(nx) * j] = t[j];
   }

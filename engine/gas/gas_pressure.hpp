@@ -77,7 +77,8 @@ class PressureCorrection {
   AlignedDoubles units_;     // e_k, ny rows of ld
   AlignedDoubles column_;    // ld
   std::vector<double> diag_, north_;  // ny: the column's tridiagonal block
-  std::vector<double> carry_;         // ld
+  AlignedDoubles carry_;              // ld
+  AlignedDoubles gathered_;           // the source in column order, ld per column
   bool ok_ = false;
 };
 

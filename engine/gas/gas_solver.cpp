@@ -790,17 +790,23 @@ GasStepReport GasSolver::step(double dt) {
   last_mass_imbalance_ = continuity_source(dt) * grid_.thickness;
   porosity_old_ = porosity;
 
-  double fastest = 0;
-  bool finite = report.finite;
-  for (double x : u) {
-    finite = finite && std::isfinite(x);
-    fastest = std::max(fastest, std::abs(x));
+  // x * 0 is 0 for every finite x and NaN for an infinite or NaN one, so
+  // a sum of them says whether all are finite (in vectorised passes).
+  double fastest = 0, nonfinite = 0;
+  for (const std::vector<double>* field : {&u, &v}) {
+    const double* f = field->data();
+    const std::size_t n = field->size();
+#pragma omp simd reduction(max : fastest) reduction(+ : nonfinite)
+    for (std::size_t k = 0; k < n; ++k) {
+      fastest = std::max(fastest, std::abs(f[k]));
+      nonfinite += f[k] * 0.0;
+    }
   }
-  for (double x : v) {
-    finite = finite && std::isfinite(x);
-    fastest = std::max(fastest, std::abs(x));
-  }
-  for (double x : p) finite = finite && std::isfinite(x);
+  const double* pf = p.data();
+  const std::size_t np = p.size();
+#pragma omp simd reduction(+ : nonfinite)
+  for (std::size_t k = 0; k < np; ++k) nonfinite += pf[k] * 0.0;
+  const bool finite = report.finite && nonfinite == 0.0;
   report.finite = finite;
   report.max_cfl = fastest * dt / grid_.h;
   w.last_cfl = report.max_cfl;
