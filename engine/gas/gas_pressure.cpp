@@ -33,26 +33,31 @@ inline void store(double* p, Lane v) { std::memcpy(std::assume_aligned<sizeof(La
 // the runtime ld). l runs over the registers of a row.
 template <int LANES>
 struct Blocks {
-  // S_i = T_i - E_{i-1} G_{i-1} E_{i-1} written over G (ny rows of ld),
+  // S_i = T_i - E_a G_a E_a - E_b G_b E_b written over G (ny rows of ld),
+  // with (G_a, e_a) and (G_b, e_b) the inverses already made of the
+  // neighbouring columns and their couplings to this one (either may be
+  // null: none on that side, or not yet eliminated),
   // then G = S_i^-1 in place by Gauss-Jordan elimination: S_i is SPD and
   // diagonally dominant, so no pivoting; each step is ny - 1 independent
   // row updates. Single elements are set through the unit rows e_k
   // (units, ny rows of ld) rather than by scalar stores, which would stall
   // the whole-row loads that follow. Returns false on a non-positive pivot.
-  static bool schur_inverse(double* G, const double* G_prev, const double* t_diag, const double* t_north,
-                            const double* e_prev, const double* units, int ny, int ld_runtime) {
+  static bool schur_inverse(double* G, const double* G_a, const double* e_a, const double* G_b,
+                            const double* e_b, const double* t_diag, const double* t_north, const double* units,
+                            int ny, int ld_runtime) {
     const int ld = LANES > 0 ? kWidth * LANES : ld_runtime;
     const int lanes = ld / kWidth;
     for (int j = 0; j < ny; ++j) {
       double* g = G + ld * j;
-      const double ej = G_prev ? e_prev[j] : 0.0;
+      const double eaj = G_a ? e_a[j] : 0.0, ebj = G_b ? e_b[j] : 0.0;
       const double dj = t_diag[j];
       const double nj = j + 1 < ny ? t_north[j] : 0.0, sj = j > 0 ? t_north[j - 1] : 0.0;
       for (int l = 0; l < lanes; ++l) {
         Lane row = dj * load(units + ld * j + kWidth * l);
         if (j + 1 < ny) row -= nj * load(units + ld * (j + 1) + kWidth * l);
         if (j > 0) row -= sj * load(units + ld * (j - 1) + kWidth * l);
-        if (G_prev) row -= ej * load(G_prev + ld * j + kWidth * l) * load(e_prev + kWidth * l);
+        if (G_a) row -= eaj * load(G_a + ld * j + kWidth * l) * load(e_a + kWidth * l);
+        if (G_b) row -= ebj * load(G_b + ld * j + kWidth * l) * load(e_b + kWidth * l);
         store(g + kWidth * l, row);
       }
     }
@@ -111,10 +116,10 @@ PressureCorrection::PressureCorrection(int nx, int ny) : nx_(nx), ny_(ny), ld_((
   forward_.assign(static_cast<std::size_t>(nx) * ld_);
   units_.assign(static_cast<std::size_t>(ny) * ld_);
   for (int k = 0; k < ny; ++k) units_[static_cast<std::size_t>(k) * ld_ + k] = 1.0;
-  diag_.assign(ny, 0.0);
-  north_.assign(ny, 0.0);
-  carry_.assign(ld_);
-  column_.assign(ld_);
+  diag_.assign(2 * ny, 0.0);  // one column's block from each end
+  north_.assign(2 * ny, 0.0);
+  carry_.assign(2 * ld_);
+  column_.assign(2 * ld_);
   gathered_.assign(static_cast<std::size_t>(nx) * ld_);
 }
 
@@ -153,33 +158,68 @@ void PressureCorrection::solve(const std::vector<double>& b, std::vector<double>
   }
 }
 
-template <int LANES>
-void PressureCorrection::factorize_with() {
-  const int nx = nx_, ny = ny_, ld = ld_;
-  ok_ = true;
-  for (int i = 0; i < nx; ++i) {
-    double* e = east_.data() + static_cast<std::size_t>(i) * ld;  // E_i, padded
-    for (int j = 0; j < ny; ++j) {
-      const int c = i + nx * j;
-      e[j] = coupling_east(c);
-      double diag = a_fixed[c] + a_east[c] + a_north[c];
-      if (i > 0) diag += a_east[c - 1];
-      if (j > 0) diag += a_north[c - nx];
-      diag_[j] = c == pinned ? 1.0 : diag;
-      north_[j] = j + 1 < ny ? coupling_north(c) : 0.0;
-    }
-    double* G = inverse_.data() + static_cast<std::size_t>(i) * ny * ld;
-    const double* G_prev = i > 0 ? G - static_cast<std::size_t>(ny) * ld : nullptr;
-    const double* e_prev = i > 0 ? e - ld : nullptr;
-    if (!Blocks<LANES>::schur_inverse(G, G_prev, diag_.data(), north_.data(), e_prev, units_.data(), ny, ld))
-      ok_ = false;
+// Both sweeps run from the two ends of the pipe towards the middle column
+// m = nx / 2 (a twisted factorisation): column i < m is eliminated from
+// the west, S_i = T_i - E_{i-1} G_{i-1} E_{i-1}; column i > m from the
+// east, S_i = T_i - E_i G_{i+1} E_i; the middle one from both. The two
+// halves are independent chains, which a core overlaps (the solve is
+// latency-bound: each column waits for the last), and each step of the
+// loops below does one column of each.
+
+// The column's tridiagonal block T_i (diagonal, north couplings) and its
+// east coupling E_i, padded.
+void PressureCorrection::column_block(int i, double* diag, double* north) {
+  const int nx = nx_, ny = ny_;
+  double* e = east_.data() + static_cast<std::size_t>(i) * ld_;
+  for (int j = 0; j < ny; ++j) {
+    const int c = i + nx * j;
+    e[j] = coupling_east(c);
+    double d = a_fixed[c] + a_east[c] + a_north[c];
+    if (i > 0) d += a_east[c - 1];
+    if (j > 0) d += a_north[c - nx];
+    diag[j] = c == pinned ? 1.0 : d;
+    north[j] = j + 1 < ny ? coupling_north(c) : 0.0;
   }
 }
 
 template <int LANES>
+void PressureCorrection::factorize_with() {
+  const int nx = nx_, ny = ny_, ld = ld_, m = nx / 2;
+  const std::size_t block = static_cast<std::size_t>(ny) * ld;
+  double* west_diag = diag_.data();
+  double* west_north = north_.data();
+  double* east_diag = diag_.data() + ny;
+  double* east_north = north_.data() + ny;
+  auto G = [&](int i) { return inverse_.data() + static_cast<std::size_t>(i) * block; };
+  auto E = [&](int i) { return east_.data() + static_cast<std::size_t>(i) * ld; };
+  ok_ = true;
+  for (int k = 0; k < std::max(m, nx - 1 - m); ++k) {
+    if (k < m) {  // column k, from the west
+      column_block(k, west_diag, west_north);
+      ok_ = Blocks<LANES>::schur_inverse(G(k), k > 0 ? G(k - 1) : nullptr, k > 0 ? E(k - 1) : nullptr, nullptr,
+                                         nullptr, west_diag, west_north, units_.data(), ny, ld) && ok_;
+    }
+    if (k < nx - 1 - m) {  // column nx - 1 - k, from the east
+      const int i = nx - 1 - k;
+      column_block(i, east_diag, east_north);
+      ok_ = Blocks<LANES>::schur_inverse(G(i), nullptr, nullptr, k > 0 ? G(i + 1) : nullptr, E(i), east_diag,
+                                         east_north, units_.data(), ny, ld) && ok_;
+    }
+  }
+  column_block(m, west_diag, west_north);
+  ok_ = Blocks<LANES>::schur_inverse(G(m), m > 0 ? G(m - 1) : nullptr, m > 0 ? E(m - 1) : nullptr,
+                                     m + 1 < nx ? G(m + 1) : nullptr, E(m), west_diag, west_north, units_.data(),
+                                     ny, ld) && ok_;
+}
+
+template <int LANES>
 void PressureCorrection::solve_with(const std::vector<double>& b, std::vector<double>& x) {
-  const int nx = nx_, ny = ny_, ld = ld_;
-  const int lanes = ld / kWidth;
+  const int nx = nx_, ny = ny_, ld = ld_, m = nx / 2;
+  const int lanes = LANES > 0 ? LANES : ld / kWidth;
+  const std::size_t block = static_cast<std::size_t>(ny) * ld;
+  auto G = [&](int i) { return inverse_.data() + static_cast<std::size_t>(i) * block; };
+  auto E = [&](int i) { return east_.data() + static_cast<std::size_t>(i) * ld; };
+  auto Y = [&](int i) { return forward_.data() + static_cast<std::size_t>(i) * ld; };
   // The source in column order, each column padded to whole registers
   // (the padding stays 0): one pass of strided reads, off the chains below.
   double* bc = gathered_.data();
@@ -188,36 +228,58 @@ void PressureCorrection::solve_with(const std::vector<double>& b, std::vector<do
     for (int i = 0; i < nx; ++i) bc[static_cast<std::size_t>(i) * ld + j] = row[i];
   }
   if (pinned >= 0) bc[static_cast<std::size_t>(pinned % nx) * ld + pinned / nx] = 0.0;
-  // Forward: y_i = G_i (b_i + E_{i-1} y_{i-1}), whole registers (E's
-  // padding is 0, so is the padding of r).
-  double* r = carry_.data();
-  for (int i = 0; i < nx; ++i) {
-    const double* bi = bc + static_cast<std::size_t>(i) * ld;
-    double* y = forward_.data() + static_cast<std::size_t>(i) * ld;
-    if (i > 0) {
-      const double* e = east_.data() + static_cast<std::size_t>(i - 1) * ld;
-      const double* prev = y - ld;
-      for (int l = 0; l < (LANES > 0 ? LANES : lanes); ++l)
-        store(r + kWidth * l, load(bi + kWidth * l) + load(e + kWidth * l) * load(prev + kWidth * l));
-      Blocks<LANES>::multiply_add(inverse_.data() + static_cast<std::size_t>(i) * ny * ld, r, nullptr, y, ny, ld);
-    } else {
-      Blocks<LANES>::multiply_add(inverse_.data(), bi, nullptr, y, ny, ld);
+  auto B = [&](int i) { return bc + static_cast<std::size_t>(i) * ld; };
+  // r = b_i + e o y (whole registers: E's padding is 0, so is r's).
+  auto carry = [&](double* r, const double* bi, const double* e, const double* y) {
+    for (int l = 0; l < lanes; ++l)
+      store(r + kWidth * l, load(bi + kWidth * l) + load(e + kWidth * l) * load(y + kWidth * l));
+  };
+  double* rw = carry_.data();
+  double* re = carry_.data() + ld;
+  // Towards the middle: y_i = G_i (b_i + E_{i-1} y_{i-1}) from the west,
+  // y_i = G_i (b_i + E_i y_{i+1}) from the east.
+  for (int k = 0; k < std::max(m, nx - 1 - m); ++k) {
+    if (k < m) {
+      if (k > 0) carry(rw, B(k), E(k - 1), Y(k - 1));
+      Blocks<LANES>::multiply_add(G(k), k > 0 ? rw : B(k), nullptr, Y(k), ny, ld);
+    }
+    if (k < nx - 1 - m) {
+      const int i = nx - 1 - k;
+      if (k > 0) carry(re, B(i), E(i), Y(i + 1));
+      Blocks<LANES>::multiply_add(G(i), k > 0 ? re : B(i), nullptr, Y(i), ny, ld);
     }
   }
-  // Backward: x_i = y_i + G_i E_i x_{i+1}. The column just solved stays in
-  // t; its cells go out to x (nx apart) off the chain.
-  double* t = column_.data();
-  const double* yl = forward_.data() + static_cast<std::size_t>(nx - 1) * ld;
-  for (int l = 0; l < (LANES > 0 ? LANES : lanes); ++l) store(t + kWidth * l, load(yl + kWidth * l));
-  for (int j = 0; j < ny; ++j) x[(nx - 1) + static_cast<std::size_t>(nx) * j] = t[j];
-  for (int i = nx - 2; i >= 0; --i) {
-    const double* e = east_.data() + static_cast<std::size_t>(i) * ld;
-    for (int l = 0; l < (LANES > 0 ? LANES : lanes); ++l)
-      store(r + kWidth * l, load(e + kWidth * l) * load(t + kWidth * l));
-    Blocks<LANES>::multiply_add(inverse_.data() + static_cast<std::size_t>(i) * ny * ld, r,
-                                forward_.data() + static_cast<std::size_t>(i) * ld, t, ny, ld);
+  // The middle column from both sides: x_m = G_m (b_m + E_{m-1} y_{m-1} + E_m y_{m+1}).
+  double* tw = column_.data();
+  double* te = column_.data() + ld;
+  for (int l = 0; l < lanes; ++l) {
+    Lane r = load(B(m) + kWidth * l);
+    if (m > 0) r += load(E(m - 1) + kWidth * l) * load(Y(m - 1) + kWidth * l);
+    if (m + 1 < nx) r += load(E(m) + kWidth * l) * load(Y(m + 1) + kWidth * l);
+    store(rw + kWidth * l, r);
+  }
+  Blocks<LANES>::multiply_add(G(m), rw, nullptr, tw, ny, ld);
+  for (int l = 0; l < lanes; ++l) store(te + kWidth * l, load(tw + kWidth * l));
+  auto put = [&](int i, const double* t) {  // a column's cells go out to x, nx apart, off the chain
     double* xi = x.data() + i;
     for (int j = 0; j < ny; ++j) xi[static_cast<std::size_t>(nx) * j] = t[j];
+  };
+  put(m, tw);
+  // Outwards: x_i = y_i + G_i E_i x_{i+1} to the west, x_i = y_i +
+  // G_i E_{i-1} x_{i-1} to the east (tw, te: the column just solved).
+  for (int k = 1; k <= std::max(m, nx - 1 - m); ++k) {
+    if (k <= m) {
+      const int i = m - k;
+      for (int l = 0; l < lanes; ++l) store(rw + kWidth * l, load(E(i) + kWidth * l) * load(tw + kWidth * l));
+      Blocks<LANES>::multiply_add(G(i), rw, Y(i), tw, ny, ld);
+      put(i, tw);
+    }
+    if (k <= nx - 1 - m) {
+      const int i = m + k;
+      for (int l = 0; l < lanes; ++l) store(re + kWidth * l, load(E(i - 1) + kWidth * l) * load(te + kWidth * l));
+      Blocks<LANES>::multiply_add(G(i), re, Y(i), te, ny, ld);
+      put(i, te);
+    }
   }
 }
 

@@ -10,9 +10,10 @@
 //
 // Solved exactly by the line method made direct: the block-tridiagonal
 // Thomas algorithm along x, a block being one column of ny cells (the
-// short way across the pipe). Factorising keeps each column's Schur
-// complement inverse G_i (ny x ny); a solve is then two matrix-vector
-// products per column. bench/gas_step.cpp measures it against Eigen's
+// short way across the pipe), run from both ends towards the middle
+// column (two independent chains, which a core overlaps). Factorising
+// keeps each column's Schur complement inverse G_i (ny x ny); a solve is
+// then two matrix-vector products per column. bench/gas_step.cpp measures it against Eigen's
 // SimplicialLDLT and ConjugateGradient and against ADI line-by-line
 // iteration on the 250 x 10 pipe. There (2-core AMD EPYC, one core):
 // factorise 51 us, solve 8.8 us; SimplicialLDLT 144 us and 35 us; CG with
@@ -66,6 +67,7 @@ class PressureCorrection {
  private:
   double coupling_east(int c) const;
   double coupling_north(int c) const;
+  void column_block(int i, double* diag, double* north);
   template <int LANES> void factorize_with();
   template <int LANES> void solve_with(const std::vector<double>& b, std::vector<double>& x);
 
