@@ -422,10 +422,12 @@ struct RowView {
 // under-relaxed (Patankar 6.8-2: aP/alpha x = sum(a_nb x_nb) + b
 // + (1 - alpha)/alpha aP x_prev). c*: upwind convection coefficients,
 // max(inflow through that face, 0). Returns |residual| of the unrelaxed
-// equation. With cross_in_b (the pipe, whose lines are solved along the
-// rows only) b takes the N/S neighbours' terms at the iterate too, which
-// the row sweep would otherwise add itself (FivePointSystem::sweep_rows).
-inline double complete(const RowView& row, int k, double inv_alpha, bool cross_in_b, double cE, double cW,
+// equation. With cross_in_b = 1 (the pipe, whose lines are solved along
+// the rows only) b takes the N/S neighbours' terms at the iterate too,
+// which the row sweep would otherwise add itself
+// (FivePointSystem::sweep_rows); 0 leaves them to the sweeps. A factor,
+// not a branch, so that the loops calling this stay vectorised.
+inline double complete(const RowView& row, int k, double inv_alpha, double cross_in_b, double cE, double cW,
                        double cN, double cS, double pressure_force, double x, double xE, double xW, double xN,
                        double xS) {
   const double aE = row.sE[k] + cE, aW = row.sW[k] + cW;
@@ -439,7 +441,7 @@ inline double complete(const RowView& row, int k, double inv_alpha, bool cross_i
   row.aW[k] = aW;
   row.aN[k] = aN;
   row.aS[k] = aS;
-  row.b[k] = b + (aPr - aP) * x + (cross_in_b ? aN * xN + aS * xS : 0.0);
+  row.b[k] = b + (aPr - aP) * x + cross_in_b * (aN * xN + aS * xS);
   return std::abs(r);
 }
 
@@ -481,7 +483,7 @@ double GasSolver::assemble_u() {
     for (int i = 1; i < nx; ++i) {
       const double Fe = 0.5 * (Fu[i] + Fu[i + 1]), Fw = 0.5 * (Fu[i - 1] + Fu[i]);
       const double Fnf = 0.5 * (Fn[i - 1] + Fn[i]), Fsf = 0.5 * (Fs[i - 1] + Fs[i]);
-      row_residual += complete(row, i, inv_alpha, pipe, std::max(-Fe, 0.0), std::max(Fw, 0.0), std::max(-Fnf, 0.0),
+      row_residual += complete(row, i, inv_alpha, pipe ? 1.0 : 0.0, std::max(-Fe, 0.0), std::max(Fw, 0.0), std::max(-Fnf, 0.0),
                            std::max(Fsf, 0.0), arm[i] * (pr[i - 1] - pr[i]), ur[i], ur[i + 1], ur[i - 1], uN[i],
                            uS[i]);
     }
@@ -489,7 +491,7 @@ double GasSolver::assemble_u() {
     if (pipe) {  // the outlet face: the ghost cell's u is u_P, no east coefficient
       const int i = nx;
       const double Fw = 0.5 * (Fu[i - 1] + Fu[i]);
-      residual += complete(row, i, inv_alpha, pipe, 0.0, std::max(Fw, 0.0), std::max(-Fn[nx - 1], 0.0),
+      residual += complete(row, i, inv_alpha, pipe ? 1.0 : 0.0, 0.0, std::max(Fw, 0.0), std::max(-Fn[nx - 1], 0.0),
                            std::max(Fs[nx - 1], 0.0), arm[i] * (pr[nx - 1] - w.p_outlet[j]), ur[i], 0.0, ur[i - 1],
                            uN[i], uS[i]);
     }
@@ -529,7 +531,7 @@ double GasSolver::assemble_v() {
     auto face = [&](int i, double cE, double vE, double vW) {
       const double Fnf = 0.5 * (Fv[i] + Fv[i + nx]), Fsf = 0.5 * (Fv[i - nx] + Fv[i]);
       const double Fw = 0.5 * (Fe_lo[i - 1] + Fe_hi[i - 1]);
-      return complete(row, i, inv_alpha, pipe, cE, std::max(Fw, 0.0), std::max(-Fnf, 0.0), std::max(Fsf, 0.0),
+      return complete(row, i, inv_alpha, pipe ? 1.0 : 0.0, cE, std::max(Fw, 0.0), std::max(-Fnf, 0.0), std::max(Fsf, 0.0),
                       arm[i] * (ps[i] - pn[i]), vr[i], vE, vW, vr[i + nx], vr[i - nx]);
     };
     double row_residual = 0;
