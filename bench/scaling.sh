@@ -75,20 +75,18 @@ else:
 PY
 }
 
+table() {  # table KIND DURATION: one run a length
+  for L in $LENGTHS; do
+    dir=$OUT/$1-$L
+    scene "$L" "$1" "$2" > "$OUT/$1-$L.yaml"
+    taskset -c "$CORE" "$PNEUMAP" sim "$OUT/$1-$L.yaml" --out "$dir" > /dev/null || fail "$1 run at $L m failed"
+    echo -e "$L\t$(summary "$dir" "$1" "$L")"
+  done
+}
+
 echo "# dem: settling for $DEM_TIME s, core $CORE"
 echo -e "length_m\tparticles\tsteps\twall_s\tns_per_particle_step"
-for L in $LENGTHS; do
-  dir=$OUT/dem-$L
-  scene "$L" dem "$DEM_TIME" > "$OUT/dem-$L.yaml"
-  taskset -c "$CORE" "$PNEUMAP" sim "$OUT/dem-$L.yaml" --out "$dir" > /dev/null || fail "dem run at $L m failed"
-  echo -e "$L\t$(summary "$dir" dem "$L")"
-done
-
+table dem "$DEM_TIME"
 echo "# coupled: 10 m/s from t = 0 for $GAS_TIME s, core $CORE"
 echo -e "length_m\tparticles\tsteps\twall_s\tdem_ns_per_particle_step\tfluid_steps\titerations_per_step\tgas_us_per_fluid_step\tgas_ns_per_cell_iteration"
-for L in $LENGTHS; do
-  dir=$OUT/coupled-$L
-  scene "$L" coupled "$GAS_TIME" > "$OUT/coupled-$L.yaml"
-  taskset -c "$CORE" "$PNEUMAP" sim "$OUT/coupled-$L.yaml" --out "$dir" > /dev/null || fail "coupled run at $L m failed"
-  echo -e "$L\t$(summary "$dir" coupled "$L")"
-done
+table coupled "$GAS_TIME"

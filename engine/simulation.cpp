@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "engine/contact/rolling.hpp"
+#include "engine/names.hpp"
 #include "stability.hpp"
 
 namespace pneumap {
@@ -207,9 +208,10 @@ void Simulation::fluid_step() {
     mark_unstable("non-finite gas velocity or pressure");
   } else if (!r.converged) {
     std::snprintf(buf, sizeof buf,
-                  "SIMPLE did not converge in %d iterations (mass residual %.3g, momentum residual %.3g, "
-                  "tolerance %.3g)",
-                  r.iterations, r.mass_residual, r.momentum_residual, scene_.gas.tolerance);
+                  "the gas step (%s) did not converge in %d outer iterations (mass residual %.3g, momentum "
+                  "residual %.3g, tolerance %.3g)",
+                  std::string(name_of(gas_algorithm_names, scene_.gas.algorithm)).c_str(), r.iterations,
+                  r.mass_residual, r.momentum_residual, scene_.gas.tolerance);
     mark_unstable(buf);
   } else if (r.max_cfl > max_fluid_cfl) {
     std::snprintf(buf, sizeof buf, "fluid CFL %.3g exceeds %.3g: lower %s", r.max_cfl, max_fluid_cfl,

@@ -445,11 +445,11 @@ TEST(Cli, WallHitAt1e5MetresPerSecondIsUnstable) {
 // ---------------------------------------------------------------------------
 // 5. Quiet in logs
 
-// The gas phase's own watch: a SIMPLE step that cannot converge in its
-// iterations, and a fluid step whose CFL is past the limit, stop the run.
+// The gas phase's own watch: a fluid step that cannot converge in its
+// outer iterations, and a fluid step whose CFL is past the limit, stop the run.
 TEST(Cli, GasThatDoesNotConvergeIsUnstable) {
   expect_unstable(small_scene() + "gas:\n  velocity: 5.0\n  start: 0.0\n  max_iterations: 1\n  tolerance: 1.0e-12\n",
-                  "SIMPLE did not converge");
+                  "the gas step (piso) did not converge in 1 outer iterations");
 }
 
 TEST(Cli, GasCflPastTheLimitIsUnstable) {

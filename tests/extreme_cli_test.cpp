@@ -189,32 +189,32 @@ TEST(Extreme, Gas60MetresPerSecondWithFluidDtAutoRuns) {
   EXPECT_GT(number_of(o.summary, "kinetic_energy"), 1e-2);
 }
 
-// CFL 10 at the inlet: under SIMPLE the first fluid step diverges. The
-// run stops as unstable, and the watch keeps the step's infinite residual
-// out of summary.json (where it was written as "max_momentum_residual":
-// null). (PISO, the default, stays finite there: the next test.)
-TEST(Extreme, GasStepThatDivergesStopsWithFiniteFigures) {
+// CFL 10 at the inlet, under each gas.algorithm: a run stopped as
+// unstable for `why`, with the finite figures it had.
+Outcome run_cfl_10_start(const TempDir& dir, const std::string& algorithm, const std::string& why) {
   Scene s;
-  s.gas = "  velocity: 40\n  start: 0.0\n  algorithm: simple\n";
+  s.gas = "  velocity: 40\n  start: 0.0\n  algorithm: " + algorithm + "\n";
   s.time = "  duration: 0.02\n  fluid_dt: 1.0e-3\n";
-  TempDir dir;
-  const Outcome o = run_sim(dir, s.yaml());
-  expect_unstable(o, 0.02, "non-finite gas");
+  Outcome o = run_sim(dir, s.yaml());
+  expect_unstable(o, 0.02, why);
   EXPECT_TRUE(std::isfinite(stability_number(o.summary, "max_momentum_residual")));
+  return o;
 }
 
-// The same step under PISO converges to a flow far beyond the CFL the
-// first-order time step can carry: stopped as unstable for that, with
-// finite figures.
-TEST(Extreme, GasStepFarAboveItsCflStopsUnderPiso) {
-  Scene s;
-  s.gas = "  velocity: 40\n  start: 0.0\n";
-  s.time = "  duration: 0.02\n  fluid_dt: 1.0e-3\n";
+// Under SIMPLE the first fluid step diverges. The run stops as unstable,
+// and the watch keeps the step's infinite residual out of summary.json
+// (where it was written as "max_momentum_residual": null).
+TEST(Extreme, GasStepThatDivergesStopsWithFiniteFigures) {
   TempDir dir;
-  const Outcome o = run_sim(dir, s.yaml());
-  expect_unstable(o, 0.02, "fluid CFL");
+  run_cfl_10_start(dir, "simple", "non-finite gas");
+}
+
+// Under PISO (the default) the step converges, to a flow far beyond the
+// CFL the first-order time step can carry: stopped as unstable for that.
+TEST(Extreme, GasStepFarAboveItsCflStopsUnderPiso) {
+  TempDir dir;
+  const Outcome o = run_cfl_10_start(dir, "piso", "fluid CFL");
   EXPECT_GT(stability_number(o.summary, "max_cfl"), 2.0);
-  EXPECT_TRUE(std::isfinite(stability_number(o.summary, "max_momentum_residual")));
 }
 
 // --- loading ----------------------------------------------------------------
