@@ -54,8 +54,9 @@ enum class GasBoundary { pipe, lid_driven_cavity };
 //     correction the first one left out, sum(a_nb u'_nb) / aP, is added and
 //     a second pressure correction restores continuity. SIMPLE's error
 //     within an iteration is that neglected term (a_nb / aP is the
-//     convective CFL over 1 + CFL, about 0.2 in the pipe), so each outer
-//     iteration gains about its square; unrelaxed.
+//     convective CFL over 1 + CFL, about 0.2 in the pipe); with it the
+//     residuals of a real run fall about tenfold an iteration, where
+//     SIMPLE's fall four- to fivefold; unrelaxed.
 // Both iterate to the same residuals (GasSettings::tolerance): the
 // converged fields are the same discrete solution.
 enum class GasAlgorithm { simple, piso };
@@ -86,7 +87,7 @@ struct GasSettings {
   // (bench/gas_step.cpp), iterations a step at 10 and 30 m/s: simple at
   // 0.85 / 0.8, 6.3 and 11 (the textbook steady pair 0.7 / 0.3 takes 18
   // and 27; 0.95 / 0.9, 5.1 at 10 m/s, slows to 30 at 30 m/s; unrelaxed,
-  // 5.8 and 127); piso unrelaxed, 4.1 and 7 (0.85 / 0.8: 6.4 and 10).
+  // 5.8 and 127); piso unrelaxed, 4.1 and 7 (0.85 / 0.8: 6.4 and 10.8).
   // A steady problem at large dt (the test cavity) wants a lighter
   // pressure: 0.9 / 0.1 there. relaxed_for() gives each algorithm's pair.
   double relax_velocity = 1.0;
