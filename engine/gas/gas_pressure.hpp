@@ -15,10 +15,12 @@
 // keeps each column's Schur complement inverse G_i (ny x ny); a solve is
 // then two matrix-vector products per column. bench/gas_step.cpp measures it against Eigen's
 // SimplicialLDLT and ConjugateGradient and against ADI line-by-line
-// iteration on the 250 x 10 pipe. There (2-core AMD EPYC, one core):
-// factorise 51 us, solve 8.8 us; SimplicialLDLT 144 us and 35 us; CG with
-// incomplete Cholesky 175 iterations, 5-6 ms a solve; ADI stalls
-// (residual 3e-3 of the source after 200 sweeps, 11 ms). Cost
+// iteration on the 250 x 10 pipe. There (2-core AMD EPYC, one core),
+// 2026-12-13, the one-ended sweep: factorise 51 us, solve 8.8 us;
+// SimplicialLDLT 144 us and 35 us; CG with incomplete Cholesky 175
+// iterations, 5-6 ms a solve; ADI stalls (residual 3e-3 of the source
+// after 200 sweeps, 11 ms). 2026-12-17, a slower day, this two-ended one:
+// 83 us and 13.5 us, against SimplicialLDLT's 247 us and 50 us. Cost
 // grows as nx ny^3 to factorise and nx ny^2 to solve: meant for grids
 // whose columns are short (the cavity's 64 x 64 is still quick).
 

@@ -576,38 +576,36 @@ void GasSolver::refactor_pressure_correction(bool may_keep) {
       const int f = i + nx * j;
       w.d_v[f] = w.eps_v[f] * h / w.mom_v.aP[f];
     }
+  // Each coupling of the matrix (0 where the cell has none), with the face
+  // whose d it holds: the east one (a_fixed at the pipe's outlet, p' = 0
+  // beyond) and the north one.
+  struct Link {
+    double* held;
+    double* d;
+    double eps_f;
+  };
+  auto links = [&](int i, int j, auto&& visit) {
+    const int c = grid_.cell(i, j), fe = (i + 1) + su * j, fn = i + nx * (j + 1);
+    if (i + 1 < nx) visit(Link{&pc.a_east[c], &w.d_u[fe], w.eps_u[fe]});
+    else if (pipe) visit(Link{&pc.a_fixed[c], &w.d_u[fe], w.eps_u[fe]});
+    if (j + 1 < ny) visit(Link{&pc.a_north[c], &w.d_v[fn], w.eps_v[fn]});
+  };
   bool keep = may_keep && w.factorised && pc.ok();
-  auto close = [](double now, double held) { return std::abs(now - held) <= kCouplingDrift * held; };
   for (int j = 0; j < ny && keep; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const int c = grid_.cell(i, j);
-      const int fe = (i + 1) + su * j, fn = i + nx * (j + 1);
-      const double east = rh * w.eps_u[fe] * w.d_u[fe];
-      const bool ok = (i + 1 < nx ? close(east, pc.a_east[c]) : !pipe || close(east, pc.a_fixed[c])) &&
-                      (j + 1 == ny || close(rh * w.eps_v[fn] * w.d_v[fn], pc.a_north[c]));
-      keep = keep && ok;
-    }
+    for (int i = 0; i < nx; ++i)
+      links(i, j, [&](const Link& l) {
+        keep = keep && std::abs(rh * l.eps_f * *l.d - *l.held) <= kCouplingDrift * *l.held;
+      });
   if (keep) {  // the d of the kept couplings at today's face porosities
     for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const int c = grid_.cell(i, j);
-        const int fe = (i + 1) + su * j, fn = i + nx * (j + 1);
-        if (i + 1 < nx) w.d_u[fe] = pc.a_east[c] / (rh * w.eps_u[fe]);
-        else if (pipe) w.d_u[fe] = pc.a_fixed[c] / (rh * w.eps_u[fe]);
-        if (j + 1 < ny) w.d_v[fn] = pc.a_north[c] / (rh * w.eps_v[fn]);
-      }
+      for (int i = 0; i < nx; ++i) links(i, j, [&](const Link& l) { *l.d = *l.held / (rh * l.eps_f); });
     return;
   }
+  std::fill(pc.a_east.begin(), pc.a_east.end(), 0.0);
+  std::fill(pc.a_north.begin(), pc.a_north.end(), 0.0);
+  std::fill(pc.a_fixed.begin(), pc.a_fixed.end(), 0.0);
   for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const int c = grid_.cell(i, j);
-      const int fe = (i + 1) + su * j;
-      const double east = rh * w.eps_u[fe] * w.d_u[fe];
-      pc.a_east[c] = i + 1 < nx ? east : 0.0;
-      pc.a_fixed[c] = i + 1 == nx && pipe ? east : 0.0;  // p' = 0 at the outlet
-      const int fn = i + nx * (j + 1);
-      pc.a_north[c] = j + 1 < ny ? rh * w.eps_v[fn] * w.d_v[fn] : 0.0;
-    }
+    for (int i = 0; i < nx; ++i) links(i, j, [&](const Link& l) { *l.held = rh * l.eps_f * *l.d; });
   pc.factorize();
   w.factorised = true;
   ++w.factorisations;
@@ -716,13 +714,16 @@ void GasSolver::neighbour_correction() {
   }
 }
 
-// Steps c and d: the pressure correction that makes the velocities of the
-// current fluxes satisfy continuity (continuity_source has stored its
-// source), and the correction itself.
-void GasSolver::pressure_correction() {
+// Steps c and d: the pressure correction that makes the current
+// velocities satisfy continuity, and the correction itself. Returns the
+// largest cell imbalance before it (continuity_source).
+double GasSolver::pressure_correction(double dt) {
   Work& w = *work_;
+  mass_fluxes();
+  const double imbalance = continuity_source(dt);
   w.pressure.solve(w.mass_source, w.p_corr);
   correct();
+  return imbalance;
 }
 
 GasStepReport GasSolver::step(double dt) {
@@ -765,14 +766,10 @@ GasStepReport GasSolver::step(double dt) {
     w.mom_v.sweep_rows(v.data(), pipe);
     if (!pipe) w.mom_v.sweep_columns(v.data());
     if (refactor_at(it)) refactor_pressure_correction(it == 0);
-    mass_fluxes();
-    const double rm = continuity_source(dt);
-    pressure_correction();
+    const double rm = pressure_correction(dt);
     if (settings_.algorithm == GasAlgorithm::piso) {
       neighbour_correction();
-      mass_fluxes();
-      continuity_source(dt);
-      pressure_correction();
+      pressure_correction(dt);
     }
 
     report.iterations = it + 1;

@@ -193,7 +193,7 @@ class GasSolver {
   double continuity_source(double dt);
   void correct();
   void neighbour_correction();
-  void pressure_correction();
+  double pressure_correction(double dt);
   double flux_scale() const;
   double momentum_scale() const;
 };
