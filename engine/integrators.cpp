@@ -1,5 +1,7 @@
 #include "integrators.hpp"
 
+#include "parallel.hpp"
+
 namespace pneumap {
 namespace {
 
@@ -33,14 +35,14 @@ struct Accelerations {
 // v_0: s_0 = v_0 dt - a_0 dt^2 / 2, so that x_1 = x_0 + v_0 dt + a_0 dt^2/2.
 // The velocity the next step's forces see is s_{n+1} / dt.
 // Keep: store a_n for the next step's central dashpots (p.ax_last).
+// Particles [lo, hi).
 template <bool Gravity, bool Start, bool Keep>
-void position_verlet(Particles& p, const IntegratorContext& c) {
+void position_verlet(Particles& p, const IntegratorContext& c, int lo, int hi) {
   const double dt = c.dt, dt2 = dt * dt, inv_dt = 1.0 / dt;
   const Streams s(p);
   const Accelerations<Gravity> a(c);
-  const int n = static_cast<int>(p.size());
 #pragma GCC ivdep
-  for (int i = 0; i < n; ++i) {
+  for (int i = lo; i < hi; ++i) {
     const double ax = a.x(s, i), ay = a.y(s, i), alpha = a.spin(s, i);
     const double sx_old = Start ? s.vx[i] * dt - 0.5 * ax * dt2 : s.sx[i];
     const double sy_old = Start ? s.vy[i] * dt - 0.5 * ay * dt2 : s.sy[i];
@@ -64,13 +66,12 @@ void position_verlet(Particles& p, const IntegratorContext& c) {
 // v_{n+1/2} = v_{n-1/2} + a_n dt, x_{n+1} = x_n + v_{n+1/2} dt; the first
 // step starts from v_0 with a half kick.
 template <bool Gravity, bool Start, bool Keep>
-void velocity_verlet(Particles& p, const IntegratorContext& c) {
+void velocity_verlet(Particles& p, const IntegratorContext& c, int lo, int hi) {
   const double dt = c.dt, kick = Start ? 0.5 * dt : dt;
   const Streams s(p);
   const Accelerations<Gravity> a(c);
-  const int n = static_cast<int>(p.size());
 #pragma GCC ivdep
-  for (int i = 0; i < n; ++i) {
+  for (int i = lo; i < hi; ++i) {
     const double ax = a.x(s, i), ay = a.y(s, i);
     if constexpr (Keep) {
       s.ax[i] = ax;
@@ -84,15 +85,22 @@ void velocity_verlet(Particles& p, const IntegratorContext& c) {
   }
 }
 
+// Each particle's update is its own: the blocks may go to any thread.
+template <void (*Update)(Particles&, const IntegratorContext&, int, int)>
+void over_particles(Particles& p, const IntegratorContext& c) {
+  parallel_blocks(c.threads, static_cast<long>(p.size()),
+                  [&](long lo, long hi) { Update(p, c, static_cast<int>(lo), static_cast<int>(hi)); });
+}
+
 template <bool Gravity, bool Keep>
 void position_verlet_entry(Particles& p, const IntegratorContext& c, bool start) {
-  if (start) position_verlet<Gravity, true, Keep>(p, c);
-  else position_verlet<Gravity, false, Keep>(p, c);
+  if (start) over_particles<&position_verlet<Gravity, true, Keep>>(p, c);
+  else over_particles<&position_verlet<Gravity, false, Keep>>(p, c);
 }
 template <bool Gravity, bool Keep>
 void velocity_verlet_entry(Particles& p, const IntegratorContext& c, bool start) {
-  if (start) velocity_verlet<Gravity, true, Keep>(p, c);
-  else velocity_verlet<Gravity, false, Keep>(p, c);
+  if (start) over_particles<&velocity_verlet<Gravity, true, Keep>>(p, c);
+  else over_particles<&velocity_verlet<Gravity, false, Keep>>(p, c);
 }
 
 template <bool Keep>

@@ -31,6 +31,7 @@ struct IntegratorContext {
   double inv_mass = 0;     // 1/kg
   double inv_inertia = 0;  // 1/(kg m^2)
   double gx = 0, gy = 0;   // m/s^2
+  int threads = 1;         // OpenMP threads (each particle's update is its own)
 };
 
 // start: the first step of a run, where v holds v_0 and there is no history.

@@ -1,5 +1,7 @@
 #include "neighbour_list.hpp"
 
+#include "parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -36,13 +38,25 @@ bool NeighbourList::needs_rebuild(const Particles& p) const {
   if (x_built_.size() != n) return true;
   const double limit2 = 0.25 * skin_ * skin_;
   const double half_length = 0.5 * length_;
-  double worst = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    double dx = p.x[i] - x_built_[i];
-    if (periodic_) dx -= (dx > half_length) * length_ - (dx < -half_length) * length_;
-    const double dy = p.y[i] - y_built_[i];
-    worst = std::max(worst, dx * dx + dy * dy);
-  }
+  const double length = length_;
+  const bool periodic = periodic_;
+  const double* x = p.x.data();
+  const double* y = p.y.data();
+  const double* xb = x_built_.data();
+  const double* yb = y_built_.data();
+  auto moved2 = [&](std::size_t i) {
+    double dx = x[i] - xb[i];
+    if (periodic) dx -= (dx > half_length) * length - (dx < -half_length) * length;
+    const double dy = y[i] - yb[i];
+    return dx * dx + dy * dy;
+  };
+  // A max: the same on any number of threads.
+  const double worst = parallel_blocks_max(threads_, static_cast<long>(n), 0.0, [&](long lo, long hi) {
+    double w = 0;
+#pragma omp simd reduction(max : w)
+    for (long i = lo; i < hi; ++i) w = std::max(w, moved2(i));
+    return w;
+  });
   return worst > limit2;
 }
 
@@ -176,12 +190,35 @@ void NeighbourList::find_wall_candidates(const Particles& p) {
   }
 }
 
+void NeighbourList::set_threads(int n) {
+  threads_ = n;
+  if (threads_ > 1 && !first.empty()) build_incoming();
+}
+
+void NeighbourList::build_incoming() {
+  const std::size_t n = first.size() - 1;
+  in_first.assign(n + 1, 0);
+  for (const std::int32_t j : partner) ++in_first[j + 1];
+  for (std::size_t j = 0; j < n; ++j) in_first[j + 1] += in_first[j];
+  in_pair.resize(partner.size());
+  in_row.resize(partner.size());
+  std::vector<std::int32_t>& fill = cell_cursor_;
+  fill.assign(in_first.begin(), in_first.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)  // rows in ascending order, so each partner's entries are too
+    for (int k = first[i]; k < first[i + 1]; ++k) {
+      const int slot = fill[partner[k]]++;
+      in_pair[slot] = k;
+      in_row[slot] = static_cast<std::int32_t>(i);
+    }
+}
+
 void NeighbourList::rebuild(Particles& p) {
   save_history(p);
   sort_into_cells(p);
   build_pairs(p);
   restore_history(p);
   find_wall_candidates(p);
+  if (threads_ > 1) build_incoming();
   x_built_ = p.x;
   y_built_ = p.y;
   ++rebuilds_;

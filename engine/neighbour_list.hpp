@@ -37,17 +37,49 @@ class NeighbourList {
   // (within R + skin of one): the wall loop visits only these.
   std::vector<std::int32_t> wall_candidates;
 
+  // The list read by partner (kept with threads > 1): the pairs in which slot
+  // j is the partner, in_pair[in_first[j] .. in_first[j+1]), each with the
+  // slot whose row lists it (in_row), in ascending row order. A threaded
+  // contact loop adds the pairs crossing between threads from these, in
+  // the order the one-thread loop adds them (kernels_impl.hpp).
+  // Threads of needs_rebuild's pass; with more than one the list also
+  // keeps in_* below, for the threaded contact loop.
+  void set_threads(int n);
+  std::vector<std::int32_t> in_first, in_pair, in_row;
+
+  // Per listed pair that a threaded contact loop computes ahead (a pair
+  // crossing between two threads' runs of rows, kernels_impl.hpp): the
+  // force on the row's particle (N), the torque and rolling torque on both
+  // (N m), and which of them the pair gave (0 none, 1 force, 2 force and
+  // torques).
+  // And the threads' plan for this list: run r of rows
+  // [bounds[r], bounds[r+1]), its rows with a crossing pair, and its
+  // particles that a crossing pair reaches.
+  struct PairForces {
+    std::vector<double> fx, fy, torque, rolling;
+    std::vector<std::uint8_t> kind;
+    long list = -1;  // rebuilds() when the plan was made
+    int runs = 0;
+    std::vector<int> bounds;
+    std::vector<std::vector<std::int32_t>> crossing_rows, reached;
+    // The threaded wall loop's force of the walls on each candidate (N),
+    // summed afterwards in the candidates' order.
+    std::vector<double> wall_fx, wall_fy;
+  } pair_forces;
+
  private:
   void sort_into_cells(Particles& p);
   void build_pairs(const Particles& p);
   void save_history(const Particles& p);
   void restore_history(const Particles& p);
   void find_wall_candidates(const Particles& p);
+  void build_incoming();
   int cell_x(double x) const;
   int cell_y(double y) const;
 
   double length_ = 1, width_ = 1, cutoff_ = 1, skin_ = 0;
   bool periodic_ = false;
+  int threads_ = 1;
   int nx_ = 1, ny_ = 1;
   double inv_hx_ = 1, inv_hy_ = 1;
   long rebuilds_ = 0;

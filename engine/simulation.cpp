@@ -10,6 +10,7 @@
 
 #include "engine/contact/rolling.hpp"
 #include "engine/names.hpp"
+#include "parallel.hpp"
 #include "stability.hpp"
 
 namespace pneumap {
@@ -109,6 +110,15 @@ void Simulation::configure_ends(bool periodic) {
   neighbours_.rebuild(p_);
 }
 
+void Simulation::set_threads(int n) {
+  threads_ = std::max(1, n);
+  contact_.threads = threads_;
+  integ_.threads = threads_;
+  neighbours_.set_threads(threads_);
+  if (gas_) gas_->set_threads(threads_);
+  if (coupling_) coupling_->set_threads(threads_);
+}
+
 void Simulation::build_plan() {
   plan_ = plan_step(scene_, contact_.pair, contact_.wall, periodic_, gas_on_);
   pair_kernel_ = select_pair_kernel(contact_.pair, plan_.pair, plan_.periodic);
@@ -122,16 +132,25 @@ std::vector<std::string> Simulation::stages() const {
   return s;
 }
 
+void Simulation::clear_forces() {
+  const long n = static_cast<long>(p_.size());
+  double* fx = p_.fx.data();
+  double* fy = p_.fy.data();
+  double* tq = p_.torque.data();
+  parallel_blocks(threads_, n, [&](long lo, long hi) {
+    std::fill(fx + lo, fx + hi, 0.0);
+    std::fill(fy + lo, fy + hi, 0.0);
+    std::fill(tq + lo, tq + hi, 0.0);
+  });
+  if (plan_.rolling) std::fill(p_.rolling_torque.begin(), p_.rolling_torque.end(), 0.0);
+}
+
 void Simulation::step() {
   // Switches happen at the first step at or after their time.
   if (!periodic_ && time() >= periodic_from_ - 0.5 * dt_) configure_ends(true);
   if (neighbours_.needs_rebuild(p_)) neighbours_.rebuild(p_);
 
-  std::fill(p_.fx.begin(), p_.fx.end(), 0.0);
-  std::fill(p_.fy.begin(), p_.fy.end(), 0.0);
-  std::fill(p_.torque.begin(), p_.torque.end(), 0.0);
-  if (plan_.rolling) std::fill(p_.rolling_torque.begin(), p_.rolling_torque.end(), 0.0);
-
+  clear_forces();
   if (gas_ && !gas_on_ && time() >= scene_.gas.start - 0.5 * dt_) {
     gas_on_ = true;
     gas_->start_uniform();

@@ -94,6 +94,12 @@ class Simulation {
   bool advance_to(double t_end);
   void step();
 
+  // Runs each step's loops on n OpenMP threads (sim --threads; default 1).
+  // Every sum is added in the one-thread order, so a run is the same to the
+  // bit on any n.
+  void set_threads(int n);
+  int threads() const { return threads_; }
+
   double time() const { return static_cast<double>(steps_) * dt_; }
   long steps() const { return steps_; }
   double dt() const { return dt_; }
@@ -136,6 +142,7 @@ class Simulation {
  private:
   void configure_ends(bool periodic);
   void build_plan();
+  void clear_forces();
   void check_state();
   void mark_unstable(const std::string& why);
   void wrap_periodic();
@@ -148,6 +155,7 @@ class Simulation {
   NeighbourList neighbours_;
   ContactContext contact_;
   IntegratorContext integ_;
+  int threads_ = 1;
   PairKernel pair_kernel_ = nullptr;
   WallKernel wall_kernel_ = nullptr;
   IntegratorKernel integrator_ = nullptr;

@@ -18,6 +18,7 @@ struct ContactContext {
   double dt = 0;      // s
   double length = 0;  // m, pipe length (periodic image distance)
   double width = 0;   // m, pipe diameter
+  int threads = 1;    // OpenMP threads of the pair loop (sim --threads)
 };
 
 // What the contact stages saw in a step: the stability watch reads it.
@@ -28,7 +29,7 @@ struct ContactWatch {
 };
 
 using PairKernel = void (*)(Particles&, NeighbourList&, const ContactContext&, ContactWatch&);
-using WallKernel = void (*)(Particles&, const NeighbourList&, const ContactContext&, ContactWatch&);
+using WallKernel = void (*)(Particles&, NeighbourList&, const ContactContext&, ContactWatch&);
 
 // Which optional terms a contact kernel carries.
 struct ContactTerms {

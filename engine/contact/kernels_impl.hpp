@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <tuple>
 #include <utility>
+
+#include <omp.h>
 
 #include "engine/contact/kernels.hpp"
 #include "engine/contact/onset.hpp"
@@ -30,12 +33,109 @@ template <class Law, bool Central>
   return contact_force<false, false, Central>(state, law.surface, vn, 0.0, no_slip, w, central).fn;
 }
 
+// A pair's force or torque rounded where it stands. The compiler may fuse
+// the product that makes it into the sums that take it (FMA contraction),
+// and it does so where those sums follow (DirectSink, RunSink) and not
+// where the value is stored for later (CrossSink): the same pair would then
+// add differently on one thread and on several. An empty asm that holds the
+// value in a register is opaque to that fusion.
+[[gnu::always_inline]] inline double rounded(double v) {
+#if defined(__x86_64__)
+  asm("" : "+x"(v));
+#elif defined(__aarch64__)
+  asm("" : "+w"(v));
+#else
+  volatile double kept = v;
+  v = kept;
+#endif
+  return v;
+}
+
+// Where the pair loop puts a pair's forces, and which pairs a pass
+// computes.
+//   DirectSink (one thread): every pair, its partner's share straight into
+//   the particles' sums as the loop goes, the row's own sum at the row's
+//   end.
+//   With threads each takes a run of rows [lo, hi), and its particles'
+//   sums. A pair whose partner j is a later row of the same run is the
+//   run's own (RunSink: as DirectSink). The others (partners in another
+//   run, or before the row: the periodic seam) cross: CrossSink computes
+//   them first and stores their forces (nl.pair_forces); RunSink then adds
+//   a stored force to its row's sum in the row's order, and
+//   gather_crossing adds the partners' shares before and after the run's
+//   own, in row order. So every sum is added in DirectSink's order, and a
+//   run is the same to the bit on any number of threads.
+template <bool Tangential, bool Rolling>
+struct DirectSink {
+  double* __restrict fx;
+  double* __restrict fy;
+  double* __restrict tq;
+  double* __restrict roll;
+  static bool computes(int, int) { return true; }
+  void stored(int, double&, double&, double&, double&) const {}
+  void apart(int) const {}
+  void force(int, int j, double Fx, double Fy) const {
+    fx[j] -= Fx;
+    fy[j] -= Fy;
+  }
+  void torques(int, int j, double T, double M) const {
+    if constexpr (Tangential) tq[j] += T;
+    if constexpr (Rolling) roll[j] += M;
+  }
+  void row(int i, double Fx, double Fy, double T, double M) const {
+    fx[i] += Fx;
+    fy[i] += Fy;
+    if constexpr (Tangential) tq[i] += T;
+    if constexpr (Rolling) roll[i] += M;
+  }
+};
+
+template <bool Tangential, bool Rolling>
+struct RunSink : DirectSink<Tangential, Rolling> {
+  const NeighbourList::PairForces* in;
+  int hi;
+  bool computes(int i, int j) const { return j > i && j < hi; }
+  void stored(int k, double& fxi, double& fyi, double& tqi, double& rolli) const {
+    if (in->kind[k] == 0) return;
+    fxi += in->fx[k];
+    fyi += in->fy[k];
+    if (in->kind[k] == 2) {
+      if constexpr (Tangential) tqi += in->torque[k];
+      if constexpr (Rolling) rolli += in->rolling[k];
+    }
+  }
+};
+
+template <bool Tangential, bool Rolling>
+struct CrossSink {
+  NeighbourList::PairForces* out;
+  int hi;
+  bool computes(int i, int j) const { return !(j > i && j < hi); }
+  void stored(int, double&, double&, double&, double&) const {}
+  void apart(int k) const { out->kind[k] = 0; }
+  void force(int k, int, double Fx, double Fy) const {
+    out->kind[k] = 1;
+    out->fx[k] = Fx;
+    out->fy[k] = Fy;
+  }
+  void torques(int k, int, double T, double M) const {
+    out->kind[k] = 2;
+    if constexpr (Tangential) out->torque[k] = T;
+    if constexpr (Rolling) out->rolling[k] = M;
+  }
+  void row(int, double, double, double, double) const {}
+};
+
+// The pairs of rows [lo, hi).
 // Central: the normal dashpot sees v_n (dashpot_velocity.hpp), which needs
 // each contact's last normal force (nl.normal_force) and each particle's
 // last acceleration (p.ax_last, p.ay_last); the release tail needs the
 // former too, to know which pairs touched at the last step.
-template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic, bool Onset, bool Central>
-void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch) {
+template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic, bool Onset, bool Central,
+          class Sink>
+[[gnu::always_inline]] inline void pair_rows(int lo, int hi, Particles& p, NeighbourList& nl,
+                                             const ContactContext& ctx, const Sink& sink, double& max_overlap_out,
+                                             long& sliding_out) {
   constexpr bool Remember = Onset || Central;
   const Law& law = *std::get_if<Law>(&ctx.pair);
   const SurfaceCoefficients& c = law.surface;
@@ -44,10 +144,6 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
   const OnsetWeights steady = full_step(dt);
   const double half_dt = 0.5 * dt;
   const double half_dt_over_m = half_dt / c.m_eff;  // speed gained per unit force over dt/2
-  double* __restrict fx = p.fx.data();
-  double* __restrict fy = p.fy.data();
-  double* __restrict tq = p.torque.data();
-  double* __restrict roll = p.rolling_torque.data();
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
   const double* __restrict vx = p.vx.data();
@@ -59,16 +155,19 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
   double* __restrict f_last = nl.normal_force.data();
   const double* __restrict ax_last = p.ax_last.data();
   const double* __restrict ay_last = p.ay_last.data();
-  double max_overlap = watch.max_overlap;
+  double max_overlap = max_overlap_out;
   long sliding = 0;
-  const int n = static_cast<int>(p.size());
 
-  for (int i = 0; i < n; ++i) {
+  for (int i = lo; i < hi; ++i) {
     const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], wi = w[i];
     const double axi = Central ? ax_last[i] : 0.0, ayi = Central ? ay_last[i] : 0.0;
     double fxi = 0, fyi = 0, tqi = 0, rolli = 0;
     for (int k = first[i]; k < first[i + 1]; ++k) {
       const int j = partner[k];
+      if (!sink.computes(i, j)) {
+        sink.stored(k, fxi, fyi, tqi, rolli);
+        continue;
+      }
       double dx = x[j] - xi;
       if constexpr (Periodic) dx -= (dx > half_length) * length - (dx < -half_length) * length;
       const double dy = y[j] - yi;
@@ -78,6 +177,7 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
         // set, so that the pairs that never touch leave their lines clean).
         if constexpr (Tangential)
           if (hist[k] != 0.0) hist[k] = 0.0;
+        sink.apart(k);
         if constexpr (Remember) {
           if (f_last[k] != 0.0) {
             if constexpr (Onset) {
@@ -89,10 +189,10 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
                 central = central_dashpot(vn, (axi - ax_last[j]) * nx + (ayi - ay_last[j]) * ny,
                                           f_last[k], half_dt, c.m_eff);
               const double fn = release_tail<Law, Central>(law, r - contact, vn, dt, central);
-              fxi -= fn * nx;
-              fyi -= fn * ny;
-              fx[j] += fn * nx;
-              fy[j] += fn * ny;
+              const double Fx = rounded(-(fn * nx)), Fy = rounded(-(fn * ny));  // on i; j gets the opposite
+              fxi += Fx;
+              fyi += Fy;
+              sink.force(k, j, Fx, Fy);
             }
             f_last[k] = 0.0;
           }
@@ -134,28 +234,137 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
         sliding += f.sliding;
       }
       // Force on i: -fn n + ft t, with t = (-ny, nx); j gets the opposite.
-      const double Fx = -f.fn * nx - f.ft * ny;
-      const double Fy = -f.fn * ny + f.ft * nx;
+      const double Fx = rounded(-f.fn * nx - f.ft * ny);
+      const double Fy = rounded(-f.fn * ny + f.ft * nx);
       fxi += Fx;
       fyi += Fy;
-      fx[j] -= Fx;
-      fy[j] -= Fy;
-      if constexpr (Tangential) {
-        // Both contact points sit at R from their centres on opposite sides,
-        // and carry opposite forces: the torques are equal, R ft each.
-        tqi += R * f.ft;
-        tq[j] += R * f.ft;
-      }
-      if constexpr (Rolling) {
-        const double m = rolling_resistance(c, f.fn_spring);
-        rolli += m;
-        roll[j] += m;
+      sink.force(k, j, Fx, Fy);
+      // Both contact points sit at R from their centres on opposite sides,
+      // and carry opposite forces: the torques are equal, R ft each.
+      const double T = Tangential ? rounded(R * f.ft) : 0.0;
+      const double M = Rolling ? rounded(rolling_resistance(c, f.fn_spring)) : 0.0;
+      if constexpr (Tangential) tqi += T;
+      if constexpr (Rolling) rolli += M;
+      if constexpr (Tangential || Rolling) sink.torques(k, j, T, M);
+    }
+    sink.row(i, fxi, fyi, tqi, rolli);
+  }
+  max_overlap_out = max_overlap;
+  sliding_out += sliding;
+}
+
+// The crossing pairs' shares of the reached particles of run [lo, hi):
+// those of rows before the run, added before the run's own pairs (Before),
+// or those of rows after each particle's own (the periodic seam's), after
+// them.
+template <bool Tangential, bool Rolling, bool Before>
+void gather_crossing(const std::vector<std::int32_t>& reached, int lo, Particles& p, const NeighbourList& nl) {
+  const NeighbourList::PairForces& in = nl.pair_forces;
+  for (const int m : reached) {
+    int s = nl.in_first[m], e = nl.in_first[m + 1];
+    if (Before) {
+      while (e > s && nl.in_row[e - 1] >= lo) --e;
+    } else {
+      while (s < e && nl.in_row[s] < m) ++s;
+    }
+    for (; s < e; ++s) {
+      const int k = nl.in_pair[s];
+      if (in.kind[k] == 0) continue;
+      p.fx[m] -= in.fx[k];
+      p.fy[m] -= in.fy[k];
+      if (in.kind[k] == 2) {
+        if constexpr (Tangential) p.torque[m] += in.torque[k];
+        if constexpr (Rolling) p.rolling_torque[m] += in.rolling[k];
       }
     }
-    fx[i] += fxi;
-    fy[i] += fyi;
-    if constexpr (Tangential) tq[i] += tqi;
-    if constexpr (Rolling) roll[i] += rolli;
+  }
+}
+
+// Thread t's part of the plan (NeighbourList::PairForces) for run [lo, hi).
+inline void plan_run(const NeighbourList& nl, int lo, int hi, std::vector<std::int32_t>& crossing_rows,
+                     std::vector<std::int32_t>& reached) {
+  crossing_rows.clear();
+  reached.clear();
+  for (int i = lo; i < hi; ++i) {
+    for (int k = nl.first[i]; k < nl.first[i + 1]; ++k) {
+      const int j = nl.partner[k];
+      if (!(j > i && j < hi)) {
+        crossing_rows.push_back(i);
+        break;
+      }
+    }
+    for (int s = nl.in_first[i]; s < nl.in_first[i + 1]; ++s)
+      if (nl.in_row[s] < lo || nl.in_row[s] > i) {
+        reached.push_back(i);
+        break;
+      }
+  }
+}
+
+// Runs of rows a thread's share of the pairs is cut into.
+constexpr int kRunsPerThread = 8;
+
+template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic, bool Onset, bool Central>
+void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch) {
+  const int n = static_cast<int>(p.size());
+  if (ctx.threads <= 1) {
+    const DirectSink<Tangential, Rolling> sink{p.fx.data(), p.fy.data(), p.torque.data(), p.rolling_torque.data()};
+    pair_rows<Law, Tangential, Cohesion, Rolling, Periodic, Onset, Central>(0, n, p, nl, ctx, sink, watch.max_overlap,
+                                                                            watch.sliding_contacts);
+    return;
+  }
+  // Threads: the rows are cut into runs holding about equal shares of the
+  // pairs (see DirectSink), planned once a list; the threads take runs as
+  // they come free (a core that runs slower, as a shared one may, then
+  // takes fewer). The sums do not depend on how the rows are cut or who
+  // takes which run; max and integer sums do not depend on the order.
+  NeighbourList::PairForces& out = nl.pair_forces;
+  const std::size_t pairs = nl.partner.size();
+  for (auto* v : {&out.fx, &out.fy, &out.torque, &out.rolling}) v->resize(pairs);
+  out.kind.resize(pairs);
+  const int runs = kRunsPerThread * ctx.threads;
+  const bool replan = out.list != nl.rebuilds() || out.runs != runs;
+  if (replan) {
+    out.list = nl.rebuilds();
+    out.runs = runs;
+    out.bounds.assign(runs + 1, n);
+    for (int r = 0; r < runs; ++r) {
+      const auto target = static_cast<std::int32_t>(pairs * r / runs);
+      out.bounds[r] =
+          static_cast<int>(std::lower_bound(nl.first.begin(), nl.first.end() - 1, target) - nl.first.begin());
+    }
+    out.bounds[0] = 0;
+    out.crossing_rows.resize(runs);
+    out.reached.resize(runs);
+  }
+  double max_overlap = watch.max_overlap;
+  long sliding = 0;
+#pragma omp parallel num_threads(ctx.threads) reduction(max : max_overlap) reduction(+ : sliding)
+  {
+    double mo = watch.max_overlap;
+    long sl = 0;
+#pragma omp for schedule(dynamic, 1)
+    for (int r = 0; r < runs; ++r) {
+      const int lo = out.bounds[r], hi = out.bounds[r + 1];
+      if (replan) plan_run(nl, lo, hi, out.crossing_rows[r], out.reached[r]);
+      const CrossSink<Tangential, Rolling> cross{&out, hi};
+      for (const int i : out.crossing_rows[r])
+        pair_rows<Law, Tangential, Cohesion, Rolling, Periodic, Onset, Central>(i, i + 1, p, nl, ctx, cross, mo, sl);
+    }  // the implied barrier: every crossing pair is stored
+#pragma omp for schedule(dynamic, 1)
+    for (int r = 0; r < runs; ++r) {
+      const int lo = out.bounds[r], hi = out.bounds[r + 1];
+      gather_crossing<Tangential, Rolling, true>(out.reached[r], lo, p, nl);
+      RunSink<Tangential, Rolling> own;
+      static_cast<DirectSink<Tangential, Rolling>&>(own) = {p.fx.data(), p.fy.data(), p.torque.data(),
+                                                            p.rolling_torque.data()};
+      own.in = &out;
+      own.hi = hi;
+      pair_rows<Law, Tangential, Cohesion, Rolling, Periodic, Onset, Central>(lo, hi, p, nl, ctx, own, mo, sl);
+      gather_crossing<Tangential, Rolling, false>(out.reached[r], lo, p, nl);
+    }
+    max_overlap = std::max(max_overlap, mo);
+    sliding += sl;
   }
   watch.max_overlap = max_overlap;
   watch.sliding_contacts += sliding;
@@ -219,13 +428,12 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Onset, b
 }
 
 template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool EndWalls, bool Onset, bool Central>
-void wall_contacts(Particles& p, const NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch) {
+void wall_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch) {
   const Law& law = *std::get_if<Law>(&ctx.wall);
   const double R = ctx.radius, dt = ctx.dt, D = ctx.width, L = ctx.length;
-  double max_overlap = watch.max_overlap;
-  long sliding = 0;
-  double wall_fx = 0, wall_fy = 0;
-  for (const std::int32_t i : nl.wall_candidates) {
+  // A candidate's walls, its forces added to its sums; returns the walls'
+  // force on it.
+  auto candidate = [&](const std::int32_t i, double& max_overlap, long& sliding) {
     const double xi = p.x[i], yi = p.y[i];
     const double vxi = p.vx[i], vyi = p.vy[i], wi = p.omega[i];
     const double axl = Central ? p.ax_last[i] : 0.0, ayl = Central ? p.ay_last[i] : 0.0;
@@ -243,10 +451,34 @@ void wall_contacts(Particles& p, const NeighbourList& nl, const ContactContext& 
     }
     p.fx[i] += fx;
     p.fy[i] += fy;
-    wall_fx += fx;
-    wall_fy += fy;
     if constexpr (Tangential) p.torque[i] += tq;
     if constexpr (Rolling) p.rolling_torque[i] += roll;
+    return std::pair{fx, fy};
+  };
+  double max_overlap = watch.max_overlap;
+  long sliding = 0;
+  double wall_fx = 0, wall_fy = 0;
+  const std::vector<std::int32_t>& candidates = nl.wall_candidates;
+  if (ctx.threads <= 1) {
+    for (const std::int32_t i : candidates) {
+      const auto [fx, fy] = candidate(i, max_overlap, sliding);
+      wall_fx += fx;
+      wall_fy += fy;
+    }
+  } else {
+    // Each candidate is its own; the walls' total is summed afterwards in
+    // the candidates' order, as above.
+    std::vector<double>& fxs = nl.pair_forces.wall_fx;
+    std::vector<double>& fys = nl.pair_forces.wall_fy;
+    const long count = static_cast<long>(candidates.size());
+    fxs.resize(count);
+    fys.resize(count);
+#pragma omp parallel for num_threads(ctx.threads) reduction(max : max_overlap) reduction(+ : sliding) schedule(static)
+    for (long c = 0; c < count; ++c) std::tie(fxs[c], fys[c]) = candidate(candidates[c], max_overlap, sliding);
+    for (long c = 0; c < count; ++c) {
+      wall_fx += fxs[c];
+      wall_fy += fys[c];
+    }
   }
   watch.max_overlap = max_overlap;
   watch.sliding_contacts += sliding;
@@ -262,7 +494,7 @@ void pair_entry(Particles& p, NeighbourList& nl, const ContactContext& ctx, Cont
                 (Bits & 32u) != 0>(p, nl, ctx, watch);
 }
 template <class Law, unsigned Bits>
-void wall_entry(Particles& p, const NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch) {
+void wall_entry(Particles& p, NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch) {
   wall_contacts<Law, (Bits & 1u) != 0, (Bits & 3u) == 3u, (Bits & 4u) != 0, (Bits & 8u) != 0, (Bits & 16u) != 0,
                 (Bits & 32u) != 0>(p, nl, ctx, watch);
 }

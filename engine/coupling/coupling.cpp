@@ -1,5 +1,7 @@
 #include "engine/coupling/coupling.hpp"
 
+#include "engine/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -46,8 +48,9 @@ void Coupling::sample_gas(Particles& p, const GasSolver& gas, bool periodic) {
         gas.pressure_gradient_at((i + 0.5) * h, (j + 0.5) * h, cell_gradient_x_[grid_.cell(i, j)],
                                  cell_gradient_y_[grid_.cell(i, j)]);
   }
-  CellShares shares;
-  for (std::size_t k = 0; k < p.size(); ++k) {
+  parallel_blocks(threads_, static_cast<long>(p.size()), [&](long lo, long hi) {
+   for (long k = lo; k < hi; ++k) {
+    CellShares shares;
     gas.velocity_at(p.x[k], p.y[k], p.gas_ux[k], p.gas_uy[k]);
     if (params_.pressure_gradient_force) {
       porosity_cells_(grid_, p.x[k], p.y[k], periodic, shares);
@@ -59,11 +62,13 @@ void Coupling::sample_gas(Particles& p, const GasSolver& gas, bool periodic) {
       p.pressure_fx[k] = -Vp * gx / shares.total;
       p.pressure_fy[k] = -Vp * gy / shares.total;
     }
-  }
+   }
+  });
 }
 
 void Coupling::prepare_drag(Particles& p, const GasSolver& gas) {
-  for (std::size_t k = 0; k < p.size(); ++k) {
+  parallel_blocks(threads_, static_cast<long>(p.size()), [&](long lo, long hi) {
+   for (long k = lo; k < hi; ++k) {
     double ux, uy;
     gas.velocity_at(p.x[k], p.y[k], ux, uy);
     const double eps = porosity_[cell_of(p.x[k], p.y[k])];
@@ -72,23 +77,27 @@ void Coupling::prepare_drag(Particles& p, const GasSolver& gas) {
     p.gas_uy[k] = uy;
     p.gas_porosity[k] = eps;
     p.gas_beta[k] = drag_beta_(params_.gas_density, params_.gas_viscosity, params_.radius, eps, slip);
-  }
+   }
+  });
 }
 
 void Coupling::apply_drag(Particles& p) {
-  const int n = static_cast<int>(p.size());
-  for (int k = 0; k < n; ++k) {
-    const double fx = p.gas_beta[k] * (p.gas_ux[k] - p.vx[k]);  // eq. (7) with the sampled beta
-    const double fy = p.gas_beta[k] * (p.gas_uy[k] - p.vy[k]);
-    p.fx[k] += fx;
-    p.fy[k] += fy;
-  }
-  if (params_.pressure_gradient_force) {
-    for (int k = 0; k < n; ++k) {
-      p.fx[k] += p.pressure_fx[k];
-      p.fy[k] += p.pressure_fy[k];
+  const long n = static_cast<long>(p.size());
+  const bool pressure = params_.pressure_gradient_force;
+  parallel_blocks(threads_, n, [&](long lo, long hi) {
+    for (long k = lo; k < hi; ++k) {
+      const double fx = p.gas_beta[k] * (p.gas_ux[k] - p.vx[k]);  // eq. (7) with the sampled beta
+      const double fy = p.gas_beta[k] * (p.gas_uy[k] - p.vy[k]);
+      p.fx[k] += fx;
+      p.fy[k] += fy;
     }
-  }
+    if (pressure) {
+      for (long k = lo; k < hi; ++k) {
+        p.fx[k] += p.pressure_fx[k];
+        p.fy[k] += p.pressure_fy[k];
+      }
+    }
+  });
 }
 
 void Coupling::feed_gas(const Particles& p, GasSolver& gas) const {

@@ -69,6 +69,10 @@ class Coupling {
   // the particle forces.
   void apply_drag(Particles& p);
 
+  // The per-particle loops (prepare_drag, sample_gas, apply_drag) on n
+  // OpenMP threads; the scatters into cells stay on one, in order.
+  void set_threads(int n) { threads_ = n; }
+
   int cell_of(double x, double y) const { return cell_holding(grid_, x, y); }
   std::string_view drag_law_name() const { return pneumap::drag_law_name(params_.drag); }
   std::string_view porosity_kernel_name() const { return pneumap::porosity_kernel_name(params_.porosity); }
@@ -82,6 +86,7 @@ class Coupling {
   DragCoefficient drag_beta_;       // chosen once from params_.drag
   PorosityStencil porosity_cells_;  // chosen once from params_.porosity
   std::vector<double> cell_gradient_x_, cell_gradient_y_;  // Pa/m, at cell centres
+  int threads_ = 1;
 };
 
 }  // namespace pneumap

@@ -1,5 +1,7 @@
 #include "engine/gas/gas_pressure.hpp"
 
+#include "engine/parallel.hpp"
+
 #include <algorithm>
 #include <cstring>
 #include <memory>
@@ -192,20 +194,29 @@ void PressureCorrection::factorize_with() {
   double* east_north = north_.data() + ny;
   auto G = [&](int i) { return inverse_.data() + static_cast<std::size_t>(i) * block; };
   auto E = [&](int i) { return east_.data() + static_cast<std::size_t>(i) * ld; };
-  ok_ = true;
-  for (int k = 0; k < std::max(m, nx - 1 - m); ++k) {
-    if (k < m) {  // column k, from the west
-      column_block(k, west_diag, west_north);
-      ok_ = Blocks<LANES>::schur_inverse(G(k), k > 0 ? G(k - 1) : nullptr, k > 0 ? E(k - 1) : nullptr, nullptr,
-                                         nullptr, west_diag, west_north, units_.data(), ny, ld) && ok_;
-    }
-    if (k < nx - 1 - m) {  // column nx - 1 - k, from the east
-      const int i = nx - 1 - k;
-      column_block(i, east_diag, east_north);
-      ok_ = Blocks<LANES>::schur_inverse(G(i), nullptr, nullptr, k > 0 ? G(i + 1) : nullptr, E(i), east_diag,
-                                         east_north, units_.data(), ny, ld) && ok_;
+  bool ok_west = true, ok_east = true;
+  const auto from_west = [&](int k) {  // column k
+    column_block(k, west_diag, west_north);
+    ok_west = Blocks<LANES>::schur_inverse(G(k), k > 0 ? G(k - 1) : nullptr, k > 0 ? E(k - 1) : nullptr, nullptr,
+                                           nullptr, west_diag, west_north, units_.data(), ny, ld) && ok_west;
+  };
+  const auto from_east = [&](int k) {  // column nx - 1 - k
+    const int i = nx - 1 - k;
+    column_block(i, east_diag, east_north);
+    ok_east = Blocks<LANES>::schur_inverse(G(i), nullptr, nullptr, k > 0 ? G(i + 1) : nullptr, E(i), east_diag,
+                                           east_north, units_.data(), ny, ld) && ok_east;
+  };
+  if (threads_ > 1) {
+    parallel_pair(
+        threads_, [&] { for (int k = 0; k < m; ++k) from_west(k); },
+        [&] { for (int k = 0; k < nx - 1 - m; ++k) from_east(k); });
+  } else {
+    for (int k = 0; k < std::max(m, nx - 1 - m); ++k) {
+      if (k < m) from_west(k);
+      if (k < nx - 1 - m) from_east(k);
     }
   }
+  ok_ = ok_west && ok_east;
   column_block(m, west_diag, west_north);
   ok_ = Blocks<LANES>::schur_inverse(G(m), m > 0 ? G(m - 1) : nullptr, m > 0 ? E(m - 1) : nullptr,
                                      m + 1 < nx ? G(m + 1) : nullptr, E(m), west_diag, west_north, units_.data(),
@@ -238,15 +249,23 @@ void PressureCorrection::solve_with(const std::vector<double>& b, std::vector<do
   double* re = carry_.data() + ld;
   // Towards the middle: y_i = G_i (b_i + E_{i-1} y_{i-1}) from the west,
   // y_i = G_i (b_i + E_i y_{i+1}) from the east.
-  for (int k = 0; k < std::max(m, nx - 1 - m); ++k) {
-    if (k < m) {
-      if (k > 0) carry(rw, B(k), E(k - 1), Y(k - 1));
-      Blocks<LANES>::multiply_add(G(k), k > 0 ? rw : B(k), nullptr, Y(k), ny, ld);
-    }
-    if (k < nx - 1 - m) {
-      const int i = nx - 1 - k;
-      if (k > 0) carry(re, B(i), E(i), Y(i + 1));
-      Blocks<LANES>::multiply_add(G(i), k > 0 ? re : B(i), nullptr, Y(i), ny, ld);
+  const auto west_forward = [&](int k) {
+    if (k > 0) carry(rw, B(k), E(k - 1), Y(k - 1));
+    Blocks<LANES>::multiply_add(G(k), k > 0 ? rw : B(k), nullptr, Y(k), ny, ld);
+  };
+  const auto east_forward = [&](int k) {
+    const int i = nx - 1 - k;
+    if (k > 0) carry(re, B(i), E(i), Y(i + 1));
+    Blocks<LANES>::multiply_add(G(i), k > 0 ? re : B(i), nullptr, Y(i), ny, ld);
+  };
+  if (threads_ > 1) {
+    parallel_pair(
+        threads_, [&] { for (int k = 0; k < m; ++k) west_forward(k); },
+        [&] { for (int k = 0; k < nx - 1 - m; ++k) east_forward(k); });
+  } else {
+    for (int k = 0; k < std::max(m, nx - 1 - m); ++k) {
+      if (k < m) west_forward(k);
+      if (k < nx - 1 - m) east_forward(k);
     }
   }
   // The middle column from both sides: x_m = G_m (b_m + E_{m-1} y_{m-1} + E_m y_{m+1}).
@@ -267,18 +286,26 @@ void PressureCorrection::solve_with(const std::vector<double>& b, std::vector<do
   put(m, tw);
   // Outwards: x_i = y_i + G_i E_i x_{i+1} to the west, x_i = y_i +
   // G_i E_{i-1} x_{i-1} to the east (tw, te: the column just solved).
-  for (int k = 1; k <= std::max(m, nx - 1 - m); ++k) {
-    if (k <= m) {
-      const int i = m - k;
-      for (int l = 0; l < lanes; ++l) store(rw + kWidth * l, load(E(i) + kWidth * l) * load(tw + kWidth * l));
-      Blocks<LANES>::multiply_add(G(i), rw, Y(i), tw, ny, ld);
-      put(i, tw);
-    }
-    if (k <= nx - 1 - m) {
-      const int i = m + k;
-      for (int l = 0; l < lanes; ++l) store(re + kWidth * l, load(E(i - 1) + kWidth * l) * load(te + kWidth * l));
-      Blocks<LANES>::multiply_add(G(i), re, Y(i), te, ny, ld);
-      put(i, te);
+  const auto west_back = [&](int k) {
+    const int i = m - k;
+    for (int l = 0; l < lanes; ++l) store(rw + kWidth * l, load(E(i) + kWidth * l) * load(tw + kWidth * l));
+    Blocks<LANES>::multiply_add(G(i), rw, Y(i), tw, ny, ld);
+    put(i, tw);
+  };
+  const auto east_back = [&](int k) {
+    const int i = m + k;
+    for (int l = 0; l < lanes; ++l) store(re + kWidth * l, load(E(i - 1) + kWidth * l) * load(te + kWidth * l));
+    Blocks<LANES>::multiply_add(G(i), re, Y(i), te, ny, ld);
+    put(i, te);
+  };
+  if (threads_ > 1) {
+    parallel_pair(
+        threads_, [&] { for (int k = 1; k <= m; ++k) west_back(k); },
+        [&] { for (int k = 1; k <= nx - 1 - m; ++k) east_back(k); });
+  } else {
+    for (int k = 1; k <= std::max(m, nx - 1 - m); ++k) {
+      if (k <= m) west_back(k);
+      if (k <= nx - 1 - m) east_back(k);
     }
   }
 }

@@ -65,6 +65,9 @@ class PressureCorrection {
   // fields (the blocks gather each column's cells as they go); b and x
   // may not alias.
   void solve(const std::vector<double>& b, std::vector<double>& x);
+  // With n > 1 the two chains of the factorisation and the solve (from the
+  // west and from the east) run on two threads; the same arithmetic.
+  void set_threads(int n) { threads_ = n; }
 
  private:
   double coupling_east(int c) const;
@@ -84,6 +87,7 @@ class PressureCorrection {
   AlignedDoubles carry_;              // ld
   AlignedDoubles gathered_;           // the source in column order, ld per column
   bool ok_ = false;
+  int threads_ = 1;
 };
 
 }  // namespace pneumap::gas_detail

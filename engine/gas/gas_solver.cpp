@@ -26,6 +26,8 @@
 
 #include "engine/gas/gas_solver.hpp"
 
+#include "engine/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -174,6 +176,11 @@ void GasSolver::start_uniform() {
   // there before the gas started, it did not appear in one step.
   have_porosity_old_ = false;
   work_->have_history = false;
+}
+
+void GasSolver::set_threads(int n) {
+  threads_ = n;
+  work_->pressure.set_threads(n);
 }
 
 double GasSolver::flux_scale() const {
@@ -751,20 +758,28 @@ GasStepReport GasSolver::step(double dt) {
   GasStepReport report;
   for (int it = 0; it < settings_.max_iterations; ++it) {
     mass_fluxes();
-    double ru = assemble_u(), rv = assemble_v();
+    // The u and v equations are independent: two threads when there are.
+    double ru = 0, rv = 0;
+    const auto assemble = [&] { parallel_pair(threads_, [&] { ru = assemble_u(); }, [&] { rv = assemble_v(); }); };
+    assemble();
     if (it == 0 && unextrapolated >= 0 && unextrapolated < ru + rv) {
       u = u_old_;  // the last step's fields are the better start
       v = v_old_;
       p = w.p_prev;
       mass_fluxes();
-      ru = assemble_u();
-      rv = assemble_v();
+      assemble();
       ++w.unextrapolated_starts;
     }
-    w.mom_u.sweep_rows(u.data(), pipe);
-    if (!pipe) w.mom_u.sweep_columns(u.data());
-    w.mom_v.sweep_rows(v.data(), pipe);
-    if (!pipe) w.mom_v.sweep_columns(v.data());
+    parallel_pair(
+        threads_,
+        [&] {
+          w.mom_u.sweep_rows(u.data(), pipe);
+          if (!pipe) w.mom_u.sweep_columns(u.data());
+        },
+        [&] {
+          w.mom_v.sweep_rows(v.data(), pipe);
+          if (!pipe) w.mom_v.sweep_columns(v.data());
+        });
     if (refactor_at(it)) refactor_pressure_correction(it == 0);
     const double rm = pressure_correction(dt);
     if (settings_.algorithm == GasAlgorithm::piso) {

@@ -126,6 +126,12 @@ class GasSolver {
   // state at gas.start.
   void start_uniform();
 
+  // With n > 1, the u and v momentum equations are assembled and swept on
+  // two threads at once, and the pressure solve runs its two chains on two
+  // (sim --threads). The same arithmetic in the same order: the fields are
+  // the same to the bit.
+  void set_threads(int n);
+
   const GasGrid& grid() const { return grid_; }
   const GasSettings& settings() const { return settings_; }
 
@@ -173,6 +179,7 @@ class GasSolver {
  private:
   GasGrid grid_;
   GasSettings settings_;
+  int threads_ = 1;
   // Implementation state (coefficients, face porosities and fluxes, the
   // pressure-correction factorisation, solver work arrays): gas_solver.cpp.
   struct Work;

@@ -1,4 +1,4 @@
-// pneumap sim SCENE --out DIR [--quiet] [--classify-from T0]: one run.
+// pneumap sim SCENE --out DIR [--quiet] [--classify-from T0] [--threads N]: one run.
 
 #include <cstdio>
 #include <memory>
@@ -18,6 +18,7 @@ struct SimArgs {
   std::string scene, out;
   bool quiet = false;
   std::optional<double> classify_from;
+  int threads = 1;
 };
 
 int run_sim(const SimArgs& a) {
@@ -38,6 +39,7 @@ int run_sim(const SimArgs& a) {
   so.out_dir = a.out;
   so.quiet = a.quiet;
   so.classify_from = a.classify_from;
+  so.threads = a.threads;
   const SimResult r = run_scene(s, particles, so);
   if (r.unstable) {
     std::fprintf(stderr, "unstable: %s: %s (status written to %s/summary.json)\n", a.scene.c_str(), r.reason.c_str(),
@@ -61,6 +63,9 @@ void add_sim(CLI::App& app, Action& action) {
   sim->add_option("--classify-from", a->classify_from,
                   "label the frames at t >= T0 s; the regime goes into summary.json and stdout")
       ->check(CLI::NonNegativeNumber);
+  sim->add_option("--threads", a->threads,
+                  "run on N threads (default 1); the result is the same to the bit on any N")
+      ->check(CLI::Range(1, 256));
   sim->callback([a, &action] { action = [a] { return run_sim(*a); }; });
 }
 

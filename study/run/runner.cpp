@@ -167,6 +167,13 @@ RunSummary run_study(const Study& study, const RunOptions& opt) {
       so.quiet = true;
       so.cancel = opt.cancel;
       so.classify_from = study.classify_from ? *study.classify_from : default_classify_from(c.scene);
+      // The last cases to start take the cores that no other case of this
+      // sweep uses (a study of one case runs it on all of them).
+      const int others = running.load();
+      int pending = 0;
+      for (const auto& [status, n] : db.status_counts(study_id))
+        if (status == "pending") pending += n;
+      so.threads = pending == 0 ? std::max(1, jobs - others) : 1;
       ++running;
       bool cancelled = false;
       try {

@@ -61,6 +61,7 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
   j.field("particle_steps_per_second", wall_seconds > 0 ? particle_steps / wall_seconds : 0.0);
   j.field("ns_per_particle_step", particle_steps > 0 ? 1e9 * wall_seconds / particle_steps : 0.0);
   j.field("wall_seconds_per_simulated_second", sim.time() > 0 ? wall_seconds / sim.time() : 0.0);
+  j.field("threads", static_cast<long>(sim.threads()));
   j.begin_array("stages");
   for (const auto& st : sim.stages()) j.value(st);
   j.end_array();
@@ -151,6 +152,7 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
   const fs::path out(opt.out_dir);
   const StabilityFigures fig = stability_figures(s);
   Simulation sim(s, particles);
+  sim.set_threads(opt.threads);
 
   std::unique_ptr<FramesCsvWriter> frames;
   std::unique_ptr<GasCsvWriter> gas_csv;

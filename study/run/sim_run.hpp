@@ -24,6 +24,9 @@ struct SimOptions {
   // summary.json and SimResult. Frames are fed to the classifier as they
   // are recorded, whether or not frames.csv is written.
   std::optional<double> classify_from;
+  // OpenMP threads for the run's loops (Simulation::set_threads): the
+  // result is the same on any number.
+  int threads = 1;
 };
 
 struct SimResult {
