@@ -18,15 +18,18 @@
 # to 32,000 particles, and the gas cost linear in cells (a flat cost per
 # cell-iteration).
 #
-# Environment: PNEUMAP (default build/pneumap), CORE (0), LENGTHS
+# Environment: PNEUMAP (default build/pneumap), CORE (0: the cores a run
+# may use, a taskset list such as 0,1), THREADS (1: sim --threads), LENGTHS
 # ("0.248 0.5 1 2 4 8 16"), DEM_TIME (0.02), GAS_TIME (0.01), OUT
-# (bench/out/scaling).
+# (bench/out/scaling). Two threads on two cores:
+#   CORE=0,1 THREADS=2 LENGTHS=16 bench/scaling.sh
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 PNEUMAP=${PNEUMAP:-build/pneumap}
 CORE=${CORE:-0}
+THREADS=${THREADS:-1}
 LENGTHS=${LENGTHS:-"0.248 0.5 1 2 4 8 16"}
 DEM_TIME=${DEM_TIME:-0.02}
 GAS_TIME=${GAS_TIME:-0.01}
@@ -77,16 +80,17 @@ PY
 
 table() {  # table KIND DURATION: one run a length
   for L in $LENGTHS; do
-    dir=$OUT/$1-$L
+    dir=$OUT/$1-$L-t$THREADS
     scene "$L" "$1" "$2" > "$OUT/$1-$L.yaml"
-    taskset -c "$CORE" "$PNEUMAP" sim "$OUT/$1-$L.yaml" --out "$dir" > /dev/null || fail "$1 run at $L m failed"
+    taskset -c "$CORE" "$PNEUMAP" sim "$OUT/$1-$L.yaml" --out "$dir" --threads "$THREADS" > /dev/null ||
+      fail "$1 run at $L m failed"
     echo -e "$L\t$(summary "$dir" "$1" "$L")"
   done
 }
 
-echo "# dem: settling for $DEM_TIME s, core $CORE"
+echo "# dem: settling for $DEM_TIME s, cores $CORE, $THREADS thread(s)"
 echo -e "length_m\tparticles\tsteps\twall_s\tns_per_particle_step"
 table dem "$DEM_TIME"
-echo "# coupled: 10 m/s from t = 0 for $GAS_TIME s, core $CORE"
+echo "# coupled: 10 m/s from t = 0 for $GAS_TIME s, cores $CORE, $THREADS thread(s)"
 echo -e "length_m\tparticles\tsteps\twall_s\tdem_ns_per_particle_step\tfluid_steps\titerations_per_step\tgas_us_per_fluid_step\tgas_ns_per_cell_iteration"
 table coupled "$GAS_TIME"
