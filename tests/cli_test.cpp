@@ -556,6 +556,24 @@ TEST(Cli, RunRecordsEveryCaseAndResumes) {
   EXPECT_TRUE(contains(bad.err, "bad.yaml:3: sweep.pipe.colour")) << bad.err;
 }
 
+// A study's last case to start takes the cores no other case uses: a
+// study of one case with -j 2 runs it on two threads, with -j 1 on one
+// (summary.json's threads; the result is the same either way,
+// tests/threads_test.cpp).
+TEST(Cli, RunGivesALoneCaseTheSpareCores) {
+  TempDir dir;
+  dir.write("base.yaml", small_scene());
+  const std::string one = dir.write("one.yaml", "study: one\nscene: base.yaml\nsweep: {contact.friction: [0.3]}\n");
+  const Result lone = dir.run("run " + shell_quote(one) + " -j 2 --quiet");
+  ASSERT_EQ(lone.code, 0) << lone.err;
+  EXPECT_EQ(number_of(read_json(dir / "results/one/contact.friction=0.3/summary.json"), "threads"), 2);
+  // -j 1 into another database (the case folder, named for the study, is
+  // written again).
+  const Result serial = dir.run("run " + shell_quote(one) + " -j 1 --quiet --db results/one-j1.sqlite");
+  ASSERT_EQ(serial.code, 0) << serial.err;
+  EXPECT_EQ(number_of(read_json(dir / "results/one/contact.friction=0.3/summary.json"), "threads"), 1);
+}
+
 // A sweep killed with SIGKILL part-way, then started again, ends with
 // every case done exactly once and none that was done run again.
 TEST(Cli, RunKilledPartWayResumesWithNothingLost) {
