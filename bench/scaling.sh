@@ -8,9 +8,9 @@
 #
 # Two runs a size, one core each (taskset to core $CORE), one after the
 # other:
-#   dem:     no gas, the block settling for $DEM_TIME s: ns per particle-step
+#   dem:     no gas, for $DEM_TIME s: ns per particle-step
 #            (summary.json ns_per_particle_step);
-#   coupled: gas at 10 m/s from t = 0 through the block for $GAS_TIME s: the
+#   coupled: gas at 10 m/s from t = 0 for $GAS_TIME s: the
 #            DEM part per particle-step (wall less the gas stages) and the
 #            gas part per fluid step and per cell-iteration (gas.wall_seconds
 #            over fluid steps, over cells x outer iterations).
@@ -18,7 +18,8 @@
 # to 32,000 particles, and the gas cost linear in cells (a flat cost per
 # cell-iteration).
 #
-# Environment: PNEUMAP (default build/pneumap), CORE (0: the cores a run
+# Environment: PNEUMAP (default build/pneumap), INIT (random or block, see
+# scene() below), CORE (0: the cores a run
 # may use, a taskset list such as 0,1), THREADS (1: sim --threads), LENGTHS
 # ("0.248 0.5 1 2 4 8 16"), DEM_TIME (0.02), GAS_TIME (0.01), OUT
 # (bench/out/scaling). Two threads on two cores:
@@ -30,6 +31,8 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 PNEUMAP=${PNEUMAP:-build/pneumap}
 CORE=${CORE:-0}
 THREADS=${THREADS:-1}
+INIT=${INIT:-random}
+[[ $INIT == random || $INIT == block ]] || { echo "scaling: INIT is random or block" >&2; exit 2; }
 LENGTHS=${LENGTHS:-"0.248 0.5 1 2 4 8 16"}
 DEM_TIME=${DEM_TIME:-0.02}
 GAS_TIME=${GAS_TIME:-0.01}
@@ -42,16 +45,24 @@ command -v python3 >/dev/null || fail "python3 not found"
 mkdir -p "$OUT"
 
 scene() {  # scene LENGTH KIND DURATION
-  # dem: a block of touching particles (contacts from the first step);
-  # coupled: the block at 1.2 d, as the paper's studies start it (through
-  # a touching block 8 m long the gas needs MPa, and the momentum
-  # residual's round-off then sits above gas.tolerance: see bench/README.md).
-  local gas="" spacing=1.0
-  [[ $2 == coupled ]] && gas="gas: {velocity: 10.0, start: 0.0, cell: 4.0e-3}" && spacing=1.2
+  # INIT=random (the default): the particles placed at random over the
+  # whole pipe and falling, the same state at every length, so that a
+  # difference per particle-step is the code's. INIT=block: the block the
+  # paper's studies start from, touching (dem) or at 1.2 d (coupled); it
+  # fills the width from x = 0, so a short pipe's block is mostly its two
+  # slumping ends and costs more per particle for its physics (through a
+  # touching block 8 m long the gas needs MPa, and the momentum residual's
+  # floor then sits above gas.tolerance: see bench/README.md).
+  local gas="" init="init: random"
+  [[ $2 == coupled ]] && gas="gas: {velocity: 10.0, start: 0.0, cell: 4.0e-3}"
+  if [[ $INIT == block ]]; then
+    init="init: block, spacing: 1.0"
+    [[ $2 == coupled ]] && init="init: block, spacing: 1.2"
+  fi
   cat <<EOF
 name: scaling-$2-$1
 pipe: {orientation: horizontal, length: $1, diameter: 0.04, ends: periodic}
-particles: {loading: 0.32, diameter: 2.8e-3, density: 1123, init: block, spacing: $spacing}
+particles: {loading: 0.32, diameter: 2.8e-3, density: 1123, $init}
 contact: {stiffness: 5.0e3, damping: 0.35, friction: 0.3}
 $gas
 time: {duration: $3}
@@ -80,7 +91,7 @@ PY
 
 table() {  # table KIND DURATION: one run a length
   for L in $LENGTHS; do
-    dir=$OUT/$1-$L-t$THREADS
+    dir=$OUT/$1-$INIT-$L-t$THREADS
     scene "$L" "$1" "$2" > "$OUT/$1-$L.yaml"
     taskset -c "$CORE" "$PNEUMAP" sim "$OUT/$1-$L.yaml" --out "$dir" --threads "$THREADS" > /dev/null ||
       fail "$1 run at $L m failed"
@@ -88,9 +99,9 @@ table() {  # table KIND DURATION: one run a length
   done
 }
 
-echo "# dem: settling for $DEM_TIME s, cores $CORE, $THREADS thread(s)"
+echo "# dem: $INIT start, $DEM_TIME s, cores $CORE, $THREADS thread(s)"
 echo -e "length_m\tparticles\tsteps\twall_s\tns_per_particle_step"
 table dem "$DEM_TIME"
-echo "# coupled: 10 m/s from t = 0 for $GAS_TIME s, cores $CORE, $THREADS thread(s)"
+echo "# coupled: $INIT start, 10 m/s from t = 0 for $GAS_TIME s, cores $CORE, $THREADS thread(s)"
 echo -e "length_m\tparticles\tsteps\twall_s\tdem_ns_per_particle_step\tfluid_steps\titerations_per_step\tgas_us_per_fluid_step\tgas_ns_per_cell_iteration"
 table coupled "$GAS_TIME"
