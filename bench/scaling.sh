@@ -51,8 +51,8 @@ scene() {  # scene LENGTH KIND DURATION
   # paper's studies start from, touching (dem) or at 1.2 d (coupled); it
   # fills the width from x = 0, so a short pipe's block is mostly its two
   # slumping ends and costs more per particle for its physics (through a
-  # touching block 8 m long the gas needs MPa, and the momentum residual's
-  # floor then sits above gas.tolerance: see bench/README.md).
+  # touching block 8 m long the gas needs up to 1.4 GPa, where a step can
+  # stop at the round-off of its pressure forces: gas.roundoff_steps).
   local gas="" init="init: random"
   [[ $2 == coupled ]] && gas="gas: {velocity: 10.0, start: 0.0, cell: 4.0e-3}"
   if [[ $INIT == block ]]; then

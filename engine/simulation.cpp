@@ -209,6 +209,7 @@ void Simulation::fluid_step() {
   ++g.fluid_steps;
   g.simple_iterations += r.iterations;
   g.max_simple_iterations = std::max(g.max_simple_iterations, r.iterations);
+  g.roundoff_steps += r.at_roundoff;
   // A step that blew up has no residual, CFL or pressure to speak of: its
   // inf (NaN is dropped by std::max) would reach summary.json as null.
   if (r.finite) {

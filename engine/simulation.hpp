@@ -34,6 +34,7 @@ struct GasWatch {
   long fluid_steps = 0;
   long simple_iterations = 0;         // summed over the fluid steps
   int max_simple_iterations = 0;
+  long roundoff_steps = 0;            // converged at the pressure forces' round-off (GasStepReport::at_roundoff)
   double max_mass_residual = 0;       // scaled, engine/gas/gas_solver.hpp
   double max_momentum_residual = 0;
   double max_continuity_ratio = 0;    // mass imbalance / inflow, after each step

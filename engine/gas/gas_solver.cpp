@@ -30,6 +30,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "engine/gas/gas_lines.hpp"
@@ -60,6 +61,11 @@ bool refactor_at(int iteration) {
 // neglects (a_nb / aP, about 20 % in the pipe): a d within 5 % of the
 // current one costs no measurable iterations (bench/gas_step.cpp).
 constexpr double kCouplingDrift = 0.05;
+
+// A step still above the tolerance after this many outer iterations is
+// checked against its round-off floor (pressure_roundoff); the steps of
+// the paper's cases take 4 to 15.
+constexpr int kRoundoffCheckFrom = 20;
 
 // Where a point falls between interpolation nodes: between node lo and
 // lo + 1, at fraction t.
@@ -181,6 +187,19 @@ void GasSolver::start_uniform() {
 void GasSolver::set_threads(int n) {
   threads_ = n;
   work_->pressure.set_threads(n);
+}
+
+double GasSolver::pressure_roundoff() const {
+  const Work& w = *work_;
+  const int nx = grid_.nx, ny = grid_.ny, su = nx + 1;
+  double sum = 0;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 1; i < nx; ++i)
+      sum += w.arm_u[su * j + i] * (std::abs(p[nx * j + i - 1]) + std::abs(p[nx * j + i]));
+  for (int j = 1; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      sum += w.arm_v[nx * j + i] * (std::abs(p[nx * (j - 1) + i]) + std::abs(p[nx * j + i]));
+  return std::numeric_limits<double>::epsilon() * sum;
 }
 
 double GasSolver::flux_scale() const {
@@ -796,6 +815,13 @@ GasStepReport GasSolver::step(double dt) {
     }
     if (report.mass_residual < settings_.tolerance && report.momentum_residual < settings_.tolerance) {
       report.converged = true;
+      break;
+    }
+    // A step this long may be stuck at round-off (GasSettings::tolerance).
+    if (it + 1 >= kRoundoffCheckFrom && report.mass_residual < settings_.tolerance &&
+        ru + rv <= pressure_roundoff()) {
+      report.converged = true;
+      report.at_roundoff = true;
       break;
     }
   }

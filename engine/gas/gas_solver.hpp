@@ -79,6 +79,12 @@ struct GasSettings {
   // iterate an iteration starts from, the mass residual that of the
   // velocities its momentum solve predicts, before the pressure
   // correction (which leaves continuity satisfied to round-off).
+  // A step whose momentum residual stops above the tolerance at the
+  // round-off of its pressure forces (GasSolver::pressure_roundoff) is
+  // taken as converged: no iteration can go below it. Only where the gas
+  // needs very high pressures (a long packed bed: GPa, where the tolerance
+  // asks for more digits than a double holds); at the paper's pipe the
+  // floor lies five orders below the tolerance.
   double tolerance = 1e-6;
   int max_iterations = 500;
   GasAlgorithm algorithm = GasAlgorithm::piso;
@@ -108,6 +114,7 @@ struct GasStepReport {
   double momentum_residual = 0;  // scaled
   double max_cfl = 0;            // max over faces of |u| dt / h
   bool finite = true;
+  bool at_roundoff = false;      // converged at the pressure forces' round-off, above the tolerance
 };
 
 class GasSolver {
@@ -121,6 +128,12 @@ class GasSolver {
   // state, with the porosity and source now in porosity / drag_x / drag_y.
   // The porosity of the previous step is remembered for d(eps)/dt.
   GasStepReport step(double dt);
+
+  // What the pressure forces' round-off leaves of the momentum residual
+  // at the current p (N/m, unscaled): machine epsilon times the sum over
+  // faces of arm (|p_P| + |p_nb|), each force being arm (p_P - p_nb) of
+  // two values rounded to their own magnitude.
+  double pressure_roundoff() const;
 
   // Uniform flow u = inlet velocity, v = 0, hydrostatic-free p = 0: the
   // state at gas.start.

@@ -110,6 +110,7 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
     j.field("fluid_dt_max", g.max_fluid_dt);
     j.field("simple_iterations_mean",
             g.fluid_steps > 0 ? static_cast<double>(g.simple_iterations) / g.fluid_steps : 0.0);
+    j.field("roundoff_steps", g.roundoff_steps);
     j.field("wall_seconds", g.wall_seconds);
     j.field("wall_share", wall_seconds > 0 ? g.wall_seconds / wall_seconds : 0.0);
     j.field("pressure_drop_mean", g.pressure_drop_mean());
