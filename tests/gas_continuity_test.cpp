@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "engine/gas/gas_solver.hpp"
+#include "gas_grids.hpp"
 
 namespace pneumap::test {
 namespace {
@@ -53,11 +54,7 @@ double own_imbalance(const GasSolver& gas, const std::vector<double>& eps_old, d
 }
 
 TEST(GasContinuity, HeldAfterEveryStepOfATransient) {
-  GasGrid g;
-  g.nx = 60;
-  g.ny = 10;
-  g.h = 4e-3;
-  g.thickness = 2.8e-3;
+  const GasGrid g = paper_pipe_grid(60);
   GasSettings s;  // air
   s.inlet_velocity = 10.0;
   s.gravity[1] = -9.81;

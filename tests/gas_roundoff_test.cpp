@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "engine/gas/gas_solver.hpp"
+#include "gas_grids.hpp"
 
 namespace pneumap::test {
 namespace {
@@ -18,11 +19,7 @@ namespace {
 // bed at rest whose drag coefficient K (N s/m^4) holds the gas back: the
 // pressure drop is about K U / eps over the metre.
 GasStepReport step_through_bed(double K, double tolerance, double& roundoff, double& scale, double& drop) {
-  GasGrid g;
-  g.nx = 250;
-  g.ny = 10;
-  g.h = 4e-3;
-  g.thickness = 2.8e-3;
+  const GasGrid g = paper_pipe_grid(250);
   GasSettings s;  // air
   s.inlet_velocity = 10.0;
   s.tolerance = tolerance;

@@ -168,6 +168,25 @@ void PressureCorrection::solve(const std::vector<double>& b, std::vector<double>
 // latency-bound: each column waits for the last), and each step of the
 // loops below does one column of each.
 
+// Steps first .. west_end - 1 of the west chain and first .. east_end - 1
+// of the east one: on two threads when there are, else interleaved, a step
+// of each in turn (the chains are latency-bound: one core overlaps them).
+namespace {
+template <class West, class East>
+void run_chains(int threads, int first, int west_end, int east_end, West&& west, East&& east) {
+  if (threads > 1) {
+    parallel_pair(
+        threads, [&] { for (int k = first; k < west_end; ++k) west(k); },
+        [&] { for (int k = first; k < east_end; ++k) east(k); });
+    return;
+  }
+  for (int k = first; k < std::max(west_end, east_end); ++k) {
+    if (k < west_end) west(k);
+    if (k < east_end) east(k);
+  }
+}
+}  // namespace
+
 // The column's tridiagonal block T_i (diagonal, north couplings) and its
 // east coupling E_i, padded.
 void PressureCorrection::column_block(int i, double* diag, double* north) {
@@ -206,16 +225,7 @@ void PressureCorrection::factorize_with() {
     ok_east = Blocks<LANES>::schur_inverse(G(i), nullptr, nullptr, k > 0 ? G(i + 1) : nullptr, E(i), east_diag,
                                            east_north, units_.data(), ny, ld) && ok_east;
   };
-  if (threads_ > 1) {
-    parallel_pair(
-        threads_, [&] { for (int k = 0; k < m; ++k) from_west(k); },
-        [&] { for (int k = 0; k < nx - 1 - m; ++k) from_east(k); });
-  } else {
-    for (int k = 0; k < std::max(m, nx - 1 - m); ++k) {
-      if (k < m) from_west(k);
-      if (k < nx - 1 - m) from_east(k);
-    }
-  }
+  run_chains(threads_, 0, m, nx - 1 - m, from_west, from_east);
   ok_ = ok_west && ok_east;
   column_block(m, west_diag, west_north);
   ok_ = Blocks<LANES>::schur_inverse(G(m), m > 0 ? G(m - 1) : nullptr, m > 0 ? E(m - 1) : nullptr,
@@ -258,16 +268,7 @@ void PressureCorrection::solve_with(const std::vector<double>& b, std::vector<do
     if (k > 0) carry(re, B(i), E(i), Y(i + 1));
     Blocks<LANES>::multiply_add(G(i), k > 0 ? re : B(i), nullptr, Y(i), ny, ld);
   };
-  if (threads_ > 1) {
-    parallel_pair(
-        threads_, [&] { for (int k = 0; k < m; ++k) west_forward(k); },
-        [&] { for (int k = 0; k < nx - 1 - m; ++k) east_forward(k); });
-  } else {
-    for (int k = 0; k < std::max(m, nx - 1 - m); ++k) {
-      if (k < m) west_forward(k);
-      if (k < nx - 1 - m) east_forward(k);
-    }
-  }
+  run_chains(threads_, 0, m, nx - 1 - m, west_forward, east_forward);
   // The middle column from both sides: x_m = G_m (b_m + E_{m-1} y_{m-1} + E_m y_{m+1}).
   double* tw = column_.data();
   double* te = column_.data() + ld;
@@ -298,16 +299,7 @@ void PressureCorrection::solve_with(const std::vector<double>& b, std::vector<do
     Blocks<LANES>::multiply_add(G(i), re, Y(i), te, ny, ld);
     put(i, te);
   };
-  if (threads_ > 1) {
-    parallel_pair(
-        threads_, [&] { for (int k = 1; k <= m; ++k) west_back(k); },
-        [&] { for (int k = 1; k <= nx - 1 - m; ++k) east_back(k); });
-  } else {
-    for (int k = 1; k <= std::max(m, nx - 1 - m); ++k) {
-      if (k <= m) west_back(k);
-      if (k <= nx - 1 - m) east_back(k);
-    }
-  }
+  run_chains(threads_, 1, m + 1, nx - m, west_back, east_back);
 }
 
 }  // namespace pneumap::gas_detail
