@@ -84,10 +84,15 @@ struct GasParams {
   DragLaw drag = DragLaw::di_felice;                     // engine/coupling/drag_law.hpp
   PorosityKernel porosity = PorosityKernel::paper_3x3;  // engine/coupling/porosity_kernel.hpp
   bool pressure_gradient_force = false;
-  // SIMPLE: a fluid step has converged when the scaled mass and momentum
-  // residuals are below `tolerance` (engine/gas/gas_solver.hpp); one that has
-  // not after max_iterations makes the run unstable.
-  double tolerance = 1e-6;
+  // A fluid step has converged when the scaled mass and momentum residuals
+  // are below `tolerance` (engine/gas/gas_solver.hpp); one that has not
+  // after max_iterations makes the run unstable. 1e-4: against 1e-6 it kept
+  // every statistic of the reference cases within their seeds' spread
+  // (vertical 14 m/s / 0.24 and horizontal 30 m/s / 0.16 with three seeds,
+  // horizontal 10 m/s / 0.16 with six: within 0.7 SE, labels unchanged) for
+  // a fifth less gas time (studies/convergence-gas-tolerance-*.yaml,
+  // bench/README.md); 1e-3 moved the vertical plug share by 4 SE.
+  double tolerance = 1e-4;
   int max_iterations = 500;
   // The pressure-velocity coupling of an outer iteration (gas_solver.hpp).
   GasAlgorithm algorithm = GasAlgorithm::piso;

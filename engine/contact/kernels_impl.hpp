@@ -280,7 +280,8 @@ void gather_crossing(const std::vector<std::int32_t>& reached, int lo, Particles
   }
 }
 
-// Thread t's part of the plan (NeighbourList::PairForces) for run [lo, hi).
+// Run [lo, hi)'s part of the plan (NeighbourList::PairForces): its rows with a
+// crossing pair, and its particles that a crossing pair reaches.
 inline void plan_run(const NeighbourList& nl, int lo, int hi, std::vector<std::int32_t>& crossing_rows,
                      std::vector<std::int32_t>& reached) {
   crossing_rows.clear();

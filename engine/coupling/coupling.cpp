@@ -49,35 +49,35 @@ void Coupling::sample_gas(Particles& p, const GasSolver& gas, bool periodic) {
                                  cell_gradient_y_[grid_.cell(i, j)]);
   }
   parallel_blocks(threads_, static_cast<long>(p.size()), [&](long lo, long hi) {
-   for (long k = lo; k < hi; ++k) {
-    CellShares shares;
-    gas.velocity_at(p.x[k], p.y[k], p.gas_ux[k], p.gas_uy[k]);
-    if (params_.pressure_gradient_force) {
-      porosity_cells_(grid_, p.x[k], p.y[k], periodic, shares);
-      double gx = 0, gy = 0;
-      for (int n = 0; n < shares.count; ++n) {
-        gx += shares.weight[n] * cell_gradient_x_[shares.cell[n]];
-        gy += shares.weight[n] * cell_gradient_y_[shares.cell[n]];
+    for (long k = lo; k < hi; ++k) {
+      CellShares shares;
+      gas.velocity_at(p.x[k], p.y[k], p.gas_ux[k], p.gas_uy[k]);
+      if (params_.pressure_gradient_force) {
+        porosity_cells_(grid_, p.x[k], p.y[k], periodic, shares);
+        double gx = 0, gy = 0;
+        for (int n = 0; n < shares.count; ++n) {
+          gx += shares.weight[n] * cell_gradient_x_[shares.cell[n]];
+          gy += shares.weight[n] * cell_gradient_y_[shares.cell[n]];
+        }
+        p.pressure_fx[k] = -Vp * gx / shares.total;
+        p.pressure_fy[k] = -Vp * gy / shares.total;
       }
-      p.pressure_fx[k] = -Vp * gx / shares.total;
-      p.pressure_fy[k] = -Vp * gy / shares.total;
     }
-   }
   });
 }
 
 void Coupling::prepare_drag(Particles& p, const GasSolver& gas) {
   parallel_blocks(threads_, static_cast<long>(p.size()), [&](long lo, long hi) {
-   for (long k = lo; k < hi; ++k) {
-    double ux, uy;
-    gas.velocity_at(p.x[k], p.y[k], ux, uy);
-    const double eps = porosity_[cell_of(p.x[k], p.y[k])];
-    const double slip = std::hypot(ux - p.vx[k], uy - p.vy[k]);
-    p.gas_ux[k] = ux;
-    p.gas_uy[k] = uy;
-    p.gas_porosity[k] = eps;
-    p.gas_beta[k] = drag_beta_(params_.gas_density, params_.gas_viscosity, params_.radius, eps, slip);
-   }
+    for (long k = lo; k < hi; ++k) {
+      double ux, uy;
+      gas.velocity_at(p.x[k], p.y[k], ux, uy);
+      const double eps = porosity_[cell_of(p.x[k], p.y[k])];
+      const double slip = std::hypot(ux - p.vx[k], uy - p.vy[k]);
+      p.gas_ux[k] = ux;
+      p.gas_uy[k] = uy;
+      p.gas_porosity[k] = eps;
+      p.gas_beta[k] = drag_beta_(params_.gas_density, params_.gas_viscosity, params_.radius, eps, slip);
+    }
   });
 }
 
