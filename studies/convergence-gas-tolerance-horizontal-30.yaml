@@ -3,8 +3,8 @@
 # the engine's defaults (50 DEM steps per collision, fluid_dt: auto at a CFL
 # of 0.25, gas.algorithm: piso): the case where the gas step decided how
 # much of the solids the flow holds in suspension
-# (convergence-paper-horizontal-30.yaml). The base is the default
-# tolerance, 1e-6; 1e-4, the loosest that kept the 10 m/s and vertical
+# (convergence-paper-horizontal-30.yaml). The base is 1e-6, the default
+# before these studies; 1e-4 (the default since), the loosest that kept the 10 m/s and vertical
 # reference cases within their seeds' spread
 # (convergence-gas-tolerance-horizontal.yaml, -vertical.yaml), stands
 # beside the spread of three seeds. The references are the base runs' own

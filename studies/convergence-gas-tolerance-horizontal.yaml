@@ -2,7 +2,7 @@
 # on the paper's horizontal reference case (10.0 m/s / 0.16, the scene of
 # convergence-paper-horizontal.yaml at the engine's defaults: 50 DEM steps per
 # collision, fluid_dt: auto at a CFL of 0.25, gas.algorithm: piso). The
-# base case is the default tolerance, 1e-6 (both scaled residuals of each
+# base case is 1e-6, the default until this study set it to 1e-4 (both scaled residuals of each
 # fluid step, docs/scene.md); each looser one stands beside the spread of
 # three seeds. The references are the base runs' own figures.
 #
