@@ -83,8 +83,9 @@ struct GasSettings {
   // round-off of its pressure forces (GasSolver::pressure_roundoff) is
   // taken as converged: no iteration can go below it. Only where the gas
   // needs very high pressures (a long packed bed: GPa, where the tolerance
-  // asks for more digits than a double holds); at the paper's pipe the
-  // floor lies five orders below the tolerance.
+  // asks for more digits than a double holds); at the paper's pressures
+  // (1e4 Pa) the floor is about 4e-10 of the inlet's momentum flux.
+  // The solver's own default; a scene's is SceneParams' (1e-4, params.hpp).
   double tolerance = 1e-6;
   int max_iterations = 500;
   GasAlgorithm algorithm = GasAlgorithm::piso;
