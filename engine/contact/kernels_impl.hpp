@@ -434,12 +434,12 @@ void wall_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
   const double R = ctx.radius, dt = ctx.dt, D = ctx.width, L = ctx.length;
   // A candidate's walls, its forces added to its sums; returns the walls'
   // force on it.
-  auto candidate = [&](const std::int32_t i, double& max_overlap, long& sliding) {
+  auto candidate = [&](const std::int32_t i, double& max_overlap, long& sliding) __attribute__((always_inline)) {
     const double xi = p.x[i], yi = p.y[i];
     const double vxi = p.vx[i], vyi = p.vy[i], wi = p.omega[i];
     const double axl = Central ? p.ax_last[i] : 0.0, ayl = Central ? p.ay_last[i] : 0.0;
     double fx = 0, fy = 0, tq = 0, roll = 0;
-    auto touch = [&](int wall, double gap, double nx, double ny) {
+    auto touch = [&](int wall, double gap, double nx, double ny) __attribute__((always_inline)) {
       wall_contact<Law, Tangential, Cohesion, Rolling, Onset, Central>(
           law, R, dt, gap, nx, ny, vxi, vyi, wi, axl, ayl, p.wall_history[wall][i], p.wall_normal_force[wall][i],
           fx, fy, tq, roll, max_overlap, sliding);

@@ -89,7 +89,7 @@ struct Blocks {
 
   // out = base + G in (G symmetric: its rows are its columns), with two
   // accumulators per lane to halve the dependency chain.
-  static void multiply_add(const double* G, const double* in, const double* base, double* out, int ny,
+  [[gnu::always_inline]] static void multiply_add(const double* G, const double* in, const double* base, double* out, int ny,
                            int ld_runtime) {
     const int ld = LANES > 0 ? kWidth * LANES : ld_runtime;
     const int lanes = ld / kWidth;
@@ -170,10 +170,12 @@ void PressureCorrection::solve(const std::vector<double>& b, std::vector<double>
 
 // Steps first .. west_end - 1 of the west chain and first .. east_end - 1
 // of the east one: on two threads when there are, else interleaved, a step
-// of each in turn (the chains are latency-bound: one core overlaps them).
+// of each in turn (the chains are latency-bound: one core overlaps them,
+// which it does only when both steps are inlined into one loop body: as
+// calls the solve took 16 % longer).
 namespace {
 template <class West, class East>
-void run_chains(int threads, int first, int west_end, int east_end, West&& west, East&& east) {
+[[gnu::always_inline]] inline void run_chains(int threads, int first, int west_end, int east_end, West&& west, East&& east) {
   if (threads > 1) {
     parallel_pair(
         threads, [&] { for (int k = first; k < west_end; ++k) west(k); },
@@ -214,12 +216,12 @@ void PressureCorrection::factorize_with() {
   auto G = [&](int i) { return inverse_.data() + static_cast<std::size_t>(i) * block; };
   auto E = [&](int i) { return east_.data() + static_cast<std::size_t>(i) * ld; };
   bool ok_west = true, ok_east = true;
-  const auto from_west = [&](int k) {  // column k
+  const auto from_west = [&](int k) __attribute__((always_inline)) {  // column k
     column_block(k, west_diag, west_north);
     ok_west = Blocks<LANES>::schur_inverse(G(k), k > 0 ? G(k - 1) : nullptr, k > 0 ? E(k - 1) : nullptr, nullptr,
                                            nullptr, west_diag, west_north, units_.data(), ny, ld) && ok_west;
   };
-  const auto from_east = [&](int k) {  // column nx - 1 - k
+  const auto from_east = [&](int k) __attribute__((always_inline)) {  // column nx - 1 - k
     const int i = nx - 1 - k;
     column_block(i, east_diag, east_north);
     ok_east = Blocks<LANES>::schur_inverse(G(i), nullptr, nullptr, k > 0 ? G(i + 1) : nullptr, E(i), east_diag,
@@ -259,11 +261,11 @@ void PressureCorrection::solve_with(const std::vector<double>& b, std::vector<do
   double* re = carry_.data() + ld;
   // Towards the middle: y_i = G_i (b_i + E_{i-1} y_{i-1}) from the west,
   // y_i = G_i (b_i + E_i y_{i+1}) from the east.
-  const auto west_forward = [&](int k) {
+  const auto west_forward = [&](int k) __attribute__((always_inline)) {
     if (k > 0) carry(rw, B(k), E(k - 1), Y(k - 1));
     Blocks<LANES>::multiply_add(G(k), k > 0 ? rw : B(k), nullptr, Y(k), ny, ld);
   };
-  const auto east_forward = [&](int k) {
+  const auto east_forward = [&](int k) __attribute__((always_inline)) {
     const int i = nx - 1 - k;
     if (k > 0) carry(re, B(i), E(i), Y(i + 1));
     Blocks<LANES>::multiply_add(G(i), k > 0 ? re : B(i), nullptr, Y(i), ny, ld);
@@ -287,13 +289,13 @@ void PressureCorrection::solve_with(const std::vector<double>& b, std::vector<do
   put(m, tw);
   // Outwards: x_i = y_i + G_i E_i x_{i+1} to the west, x_i = y_i +
   // G_i E_{i-1} x_{i-1} to the east (tw, te: the column just solved).
-  const auto west_back = [&](int k) {
+  const auto west_back = [&](int k) __attribute__((always_inline)) {
     const int i = m - k;
     for (int l = 0; l < lanes; ++l) store(rw + kWidth * l, load(E(i) + kWidth * l) * load(tw + kWidth * l));
     Blocks<LANES>::multiply_add(G(i), rw, Y(i), tw, ny, ld);
     put(i, tw);
   };
-  const auto east_back = [&](int k) {
+  const auto east_back = [&](int k) __attribute__((always_inline)) {
     const int i = m + k;
     for (int l = 0; l < lanes; ++l) store(re + kWidth * l, load(E(i - 1) + kWidth * l) * load(te + kWidth * l));
     Blocks<LANES>::multiply_add(G(i), re, Y(i), te, ny, ld);
