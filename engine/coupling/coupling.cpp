@@ -49,8 +49,8 @@ void Coupling::sample_gas(Particles& p, const GasSolver& gas, bool periodic) {
                                  cell_gradient_y_[grid_.cell(i, j)]);
   }
   parallel_blocks(threads_, static_cast<long>(p.size()), [&](long lo, long hi) {
+    CellShares shares;  // one a block (a thread's own), refilled for each particle
     for (long k = lo; k < hi; ++k) {
-      CellShares shares;
       gas.velocity_at(p.x[k], p.y[k], p.gas_ux[k], p.gas_uy[k]);
       if (params_.pressure_gradient_force) {
         porosity_cells_(grid_, p.x[k], p.y[k], periodic, shares);
