@@ -17,9 +17,15 @@ namespace pneumap {
 namespace {
 
 // Neighbour skin in diameters. A rebuild comes after a particle moves
-// skin/2; 0.1 d keeps the listed pairs close to the touching ones (about
-// three per particle in a packed plane) while a bed at rest rebuilds rarely.
-constexpr double neighbour_skin_diameters = 0.1;
+// skin/2, which a particle conveyed at 30 m/s does in 5 DEM steps at
+// 0.5 d (at 0.1 d, in 2: the paper's horizontal 30 m/s / 0.24 case rebuilt
+// every 3.7 steps, and rebuilding was 15 % of a coupled run). The wider
+// list holds more pairs that do not touch, which the pair loop rejects on
+// distance. Measured (2-core EPYC, one core; wall less gas, 2026-12-17):
+// horizontal 30 m/s / 0.24, 0.8 s: 0.1 / 0.3 / 0.5 d -> 28.9 / 22.4 /
+// 22.3 s (56925 / 19788 / 12052 rebuilds); vertical 24 m/s / 0.32, 0.7 s,
+// paired: 0.3 d 24.1 and 23.4 s, 0.5 d 22.0 and 22.0 s.
+constexpr double neighbour_skin_diameters = 0.5;
 
 // Non-finite values and escapes are looked for every this many steps (and
 // at the end of every advance_to): a cheap pass over the state.

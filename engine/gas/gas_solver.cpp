@@ -5,6 +5,9 @@
 //
 // One step:
 //   1. the first iterate: the last two steps extrapolated in time;
+//   1b. with pressure_predictor, that iterate projected onto this step's
+//      continuity (steps c and d below, with the last step's
+//      factorisation) before the first momentum solve;
 //   2. face porosities (the average of the two cells beside a face; a
 //      boundary face takes its cell's), now and at the previous step, and
 //      the terms of (17) that stay fixed through the step (diffusion,
@@ -132,6 +135,7 @@ struct GasSolver::Work {
   bool factorised = false;   // the pressure correction holds a factorisation
   long factorisations = 0;
   long unextrapolated_starts = 0;  // steps that started from the last step's fields
+  long predicted_starts = 0;       // steps whose start took the pressure predictor
 };
 
 GasSolver::GasSolver(const GasGrid& grid, const GasSettings& settings) : grid_(grid), settings_(settings) {
@@ -789,6 +793,12 @@ GasStepReport GasSolver::step(double dt) {
       assemble();
       ++w.unextrapolated_starts;
     }
+    if (it == 0 && settings_.pressure_predictor && w.factorised) {  // step 1b
+      pressure_correction(dt);
+      mass_fluxes();
+      assemble();
+      ++w.predicted_starts;
+    }
     parallel_pair(
         threads_,
         [&] {
@@ -858,6 +868,7 @@ double GasSolver::mass_imbalance() const { return last_mass_imbalance_; }
 
 long GasSolver::factorisations() const { return work_->factorisations; }
 long GasSolver::unextrapolated_starts() const { return work_->unextrapolated_starts; }
+long GasSolver::predicted_starts() const { return work_->predicted_starts; }
 
 double GasSolver::pressure_drop() const {
   double first = 0, last = 0;

@@ -89,6 +89,24 @@ struct GasSettings {
   double tolerance = 1e-6;
   int max_iterations = 500;
   GasAlgorithm algorithm = GasAlgorithm::piso;
+  // Start each step (from the second) with a pressure correction of the
+  // first iterate, before the first momentum solve (gas_solver.cpp, step
+  // 1b). With particles the continuity source rho (eps - eps_old) h^2/dt
+  // changes every step: eq. (19)'s kernel moves a ninth of a particle's
+  // volume between columns as its centre crosses a face, and the
+  // incompressible gas answers with a pressure pulse. The last step's
+  // pressure then misses this step's pulses: traced in the paper's
+  // vertical 24 m/s / 0.32 case, a step starts at momentum residuals of
+  // 1e2-1e4 and mass residuals of 0.2-0.6, and PISO's iterations cut them
+  // about thirtyfold each. The first momentum solve, given the old
+  // pressure, moves the velocities the wrong way before the correction
+  // puts them back; projecting the start first gives it a pressure that
+  // already holds the new pulses. Measured (one seed, 0.2 s and 0.1 s of
+  // gas): outer iterations a step 7.02 -> 5.63 there, 6.36 -> 5.14 in the
+  // horizontal 30 m/s / 0.24 case; the bench's creeping bed, whose
+  // porosity drifts smoothly, takes 4.08 either way. It changes where the
+  // iterations start, not where they stop (the same tolerance).
+  bool pressure_predictor = true;
   // Patankar's under-relaxation of u and v, and of the pressure correction.
   // Measured on the 250 x 10 pipe with a creeping bed at fluid_dt 1e-4
   // (bench/gas_step.cpp), iterations a step at 10 and 30 m/s: simple at
@@ -173,6 +191,8 @@ class GasSolver {
   // How many fluid steps started from the last step's fields rather than
   // from their extrapolation (gas_solver.cpp, warm_start).
   long unextrapolated_starts() const;
+  // Steps that began with the pressure predictor (GasSettings::pressure_predictor).
+  long predicted_starts() const;
 
   // Fields. porosity, drag_x, drag_y are written by the coupling before
   // each step: drag is F of eq. (17), the force per unit volume (N/m^3)
