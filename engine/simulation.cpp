@@ -17,15 +17,22 @@ namespace pneumap {
 namespace {
 
 // Neighbour skin in diameters. A rebuild comes after a particle moves
-// skin/2, which a particle conveyed at 30 m/s does in 5 DEM steps at
-// 0.5 d (at 0.1 d, in 2: the paper's horizontal 30 m/s / 0.24 case rebuilt
-// every 3.7 steps, and rebuilding was 15 % of a coupled run). The wider
-// list holds more pairs that do not touch, which the pair loop rejects on
-// distance. Measured (2-core EPYC, one core; wall less gas, 2026-12-17):
-// horizontal 30 m/s / 0.24, 0.8 s: 0.1 / 0.3 / 0.5 d -> 28.9 / 22.4 /
-// 22.3 s (56925 / 19788 / 12052 rebuilds); vertical 24 m/s / 0.32, 0.7 s,
-// paired: 0.3 d 24.1 and 23.4 s, 0.5 d 22.0 and 22.0 s.
-constexpr double neighbour_skin_diameters = 0.5;
+// skin/2. Without gas the particles move under gravity and contacts only,
+// and 0.1 d keeps the listed pairs close to the touching ones while a bed
+// at rest rebuilds rarely. The gas conveys them at metres per second: at
+// 30 m/s a particle crosses 0.05 d in 2 DEM steps (the paper's horizontal
+// 30 m/s / 0.24 case rebuilt the list every 3.7 steps at 0.1 d, and
+// rebuilding was 15 % of a coupled run), and 0.25 d in 5 at 0.5 d. The
+// wider list holds more pairs that do not touch, which the pair loop
+// rejects on distance. Measured (2-core EPYC, one core; wall less gas,
+// 2026-12-17): horizontal 30 m/s / 0.24, 0.8 s: 0.1 / 0.3 / 0.5 d ->
+// 28.9 / 22.4 / 22.3 s (56925 / 19788 / 12052 rebuilds); vertical
+// 24 m/s / 0.32, 0.7 s, paired: 0.3 d 24.1 and 23.4 s, 0.5 d 22.0 and
+// 22.0 s. Without gas the wide skin costs: bench/settle-2000.yaml,
+// paired, six runs each, median 42.0 ns a particle-step at 0.1 d and
+// 44.4 at 0.5 d (1447 and 278 rebuilds).
+constexpr double neighbour_skin_dry = 0.1;
+constexpr double neighbour_skin_conveyed = 0.5;
 
 // Non-finite values and escapes are looked for every this many steps (and
 // at the end of every advance_to): a cheap pass over the state.
@@ -111,7 +118,8 @@ Simulation::Simulation(const SceneParams& scene, const std::vector<ParticleInit>
 void Simulation::configure_ends(bool periodic) {
   periodic_ = periodic;
   const double d = scene_.particles.diameter;
-  neighbours_.configure(scene_.pipe.length, scene_.pipe.diameter, d, neighbour_skin_diameters * d, periodic);
+  const double skin = scene_.gas.enabled ? neighbour_skin_conveyed : neighbour_skin_dry;
+  neighbours_.configure(scene_.pipe.length, scene_.pipe.diameter, d, skin * d, periodic);
   build_plan();
   neighbours_.rebuild(p_);
 }

@@ -80,14 +80,13 @@ void expect_same_to_the_bit(const Outcome& a, const Outcome& b) {
 
 TEST(Threads, DemBlockIsTheSameToTheBitOnOneTwoAndThreeThreads) {
   const SceneParams s = dem_block();
-  // 0.04 s: the list is rebuilt a dozen times at the 0.5 d skin.
-  const Outcome one = run(s, 0.04, 1);
+  const Outcome one = run(s, 0.02, 1);
   // The block did move and touch: otherwise equality would prove nothing.
   ASSERT_GT(one.watch.sliding_contact_steps, 1000);
   ASSERT_GT(one.rebuilds, 10);
   for (const int threads : {2, 3}) {
     SCOPED_TRACE(threads);
-    expect_same_to_the_bit(one, run(s, 0.04, threads));
+    expect_same_to_the_bit(one, run(s, 0.02, threads));
   }
 }
 
