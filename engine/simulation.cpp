@@ -20,9 +20,10 @@ namespace {
 // skin/2. Without gas the particles move under gravity and contacts only,
 // and 0.1 d keeps the listed pairs close to the touching ones while a bed
 // at rest rebuilds rarely. The gas conveys them at metres per second: at
-// 30 m/s a particle crosses 0.05 d in 2 DEM steps (the paper's horizontal
-// 30 m/s / 0.24 case rebuilt the list every 3.7 steps at 0.1 d, and
-// rebuilding was 15 % of a coupled run), and 0.25 d in 5 at 0.5 d. The
+// 30 m/s a particle crosses 0.05 d (half of 0.1 d) in 2 DEM steps of
+// 2.4 us and 0.25 d in 10 (the paper's horizontal 30 m/s / 0.24 case
+// rebuilt the list every 3.7 steps at 0.1 d, and rebuilding was 15 % of
+// a coupled run; at 0.5 d, every 14). The
 // wider list holds more pairs that do not touch, which the pair loop
 // rejects on distance. Measured (2-core EPYC, one core; wall less gas,
 // 2026-12-17): horizontal 30 m/s / 0.24, 0.8 s: 0.1 / 0.3 / 0.5 d ->

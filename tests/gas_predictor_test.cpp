@@ -17,7 +17,7 @@ namespace pneumap::test {
 namespace {
 
 struct BedRun {
-  long iterations = 0;
+  long iterations = 0, predicted = 0;
   int unconverged = 0;
   double drop = 0;
   std::vector<double> u, p;
@@ -25,10 +25,11 @@ struct BedRun {
 
 // The paper's pipe at 10 m/s over a packed bed (eps 0.45, drag
 // coefficient 2e4 N s/m^4, the particles at rest) in its lower three rows
-// from x = 0.3 to 0.6 m. Each step some particles cross a face: as with
-// eq. (19)'s kernel, a ninth of a particle's volume (0.029 of a cell's
-// solid fraction for the 2.8 mm particle in the 4 mm x 4 mm x 2.8 mm
-// cell) leaves the three cells of one column for those of the next.
+// from x = 0.3 to 0.6 m. Each step four particles in its two lowest rows
+// cross a face: as with eq. (19)'s kernel, a share of a particle's volume
+// (a ninth: 0.029 of a cell's solid fraction for the 2.8 mm particle in
+// the 4 mm x 4 mm x 2.8 mm cell) leaves two cells of one column for the
+// same rows of the next.
 BedRun run_bed(bool predictor) {
   const GasGrid g = paper_pipe_grid(250);
   GasSettings s;  // air
@@ -69,6 +70,7 @@ BedRun run_bed(bool predictor) {
       r.unconverged += !rep.converged;
     }
   }
+  r.predicted = gas.predicted_starts();
   r.drop = gas.pressure_drop();
   r.u = gas.u;
   r.p = gas.p;
@@ -86,6 +88,8 @@ TEST(GasPredictor, JumpingContinuitySourceConvergesInFewerIterationsToTheSameFie
   std::printf("outer iterations over 200 steps: %ld without the predictor, %ld with; drop %.6g / %.6g Pa; "
               "largest difference u %.3g m/s, p %.3g Pa of %.3g\n",
               without.iterations, with.iterations, without.drop, with.drop, du, dp, pmax);
+  EXPECT_EQ(without.predicted, 0);
+  EXPECT_EQ(with.predicted, 299);  // every step after the first, which has no factorisation yet
   EXPECT_EQ(without.unconverged, 0);
   EXPECT_EQ(with.unconverged, 0);
   // Fewer iterations: measured 1201 -> 1020 here, and a fifth fewer in
