@@ -19,8 +19,8 @@
 # cell-iteration).
 #
 # Environment: PNEUMAP (default build/pneumap), INIT (random or block, see
-# scene() below), CORE (0: the cores a run
-# may use, a taskset list such as 0,1), THREADS (1: sim --threads), LENGTHS
+# scene() below), CORE (0: the cores a run may use, a taskset list such as
+# 0,1), THREADS (1: sim --threads), LENGTHS
 # ("0.248 0.5 1 2 4 8 16"), DEM_TIME (0.02), GAS_TIME (0.01), OUT
 # (bench/out/scaling). Two threads on two cores:
 #   CORE=0,1 THREADS=2 LENGTHS=16 bench/scaling.sh

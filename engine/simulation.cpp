@@ -23,9 +23,8 @@ namespace {
 // 30 m/s a particle crosses 0.05 d (half of 0.1 d) in 2 DEM steps of
 // 2.4 us and 0.25 d in 10 (the paper's horizontal 30 m/s / 0.24 case
 // rebuilt the list every 3.7 steps at 0.1 d, and rebuilding was 15 % of
-// a coupled run; at 0.5 d, every 14). The
-// wider list holds more pairs that do not touch, which the pair loop
-// rejects on distance. Measured (2-core EPYC, one core; wall less gas,
+// a coupled run; at 0.5 d, every 14). The wider list holds more pairs
+// that do not touch, which the pair loop rejects on distance. Measured (2-core EPYC, one core; wall less gas,
 // 2026-12-17): horizontal 30 m/s / 0.24, 0.8 s: 0.1 / 0.3 / 0.5 d ->
 // 28.9 / 22.4 / 22.3 s (56925 / 19788 / 12052 rebuilds); vertical
 // 24 m/s / 0.32, 0.7 s, paired: 0.3 d 24.1 and 23.4 s, 0.5 d 22.0 and

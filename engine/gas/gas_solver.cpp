@@ -745,11 +745,11 @@ void GasSolver::neighbour_correction() {
 }
 
 // Steps c and d: the pressure correction that makes the current
-// velocities satisfy continuity, and the correction itself. Returns the
-// largest cell imbalance before it (continuity_source).
+// velocities satisfy continuity, and the correction itself, from the mass
+// fluxes of those velocities (mass_fluxes() since they last changed).
+// Returns the largest cell imbalance before it (continuity_source).
 double GasSolver::pressure_correction(double dt) {
   Work& w = *work_;
-  mass_fluxes();
   const double imbalance = continuity_source(dt);
   w.pressure.solve(w.mass_source, w.p_corr);
   correct();
@@ -793,7 +793,7 @@ GasStepReport GasSolver::step(double dt) {
       assemble();
       ++w.unextrapolated_starts;
     }
-    if (it == 0 && settings_.pressure_predictor && w.factorised) {  // step 1b
+    if (it == 0 && settings_.pressure_predictor && w.factorised) {  // step 1b; the start's fluxes are current
       pressure_correction(dt);
       mass_fluxes();
       assemble();
@@ -810,9 +810,11 @@ GasStepReport GasSolver::step(double dt) {
           if (!pipe) w.mom_v.sweep_columns(v.data());
         });
     if (refactor_at(it)) refactor_pressure_correction(it == 0);
+    mass_fluxes();
     const double rm = pressure_correction(dt);
     if (settings_.algorithm == GasAlgorithm::piso) {
       neighbour_correction();
+      mass_fluxes();
       pressure_correction(dt);
     }
 
