@@ -88,20 +88,43 @@ struct Blocks {
   }
 
   // out = base + G in (G symmetric: its rows are its columns), with two
-  // accumulators per lane to halve the dependency chain.
+  // accumulators per lane to halve the dependency chain: lane l sums the
+  // even k in one and the odd k in the other, then adds the two. The
+  // k loop is the outer one, so that each in[k] is broadcast once for all
+  // the lanes (the solve's chains wait on these loads).
   [[gnu::always_inline]] static void multiply_add(const double* G, const double* in, const double* base, double* out, int ny,
                            int ld_runtime) {
-    const int ld = LANES > 0 ? kWidth * LANES : ld_runtime;
-    const int lanes = ld / kWidth;
-    for (int l = 0; l < lanes; ++l) {
-      Lane even = base ? load(base + kWidth * l) : Lane{}, odd = Lane{};
-      int k = 0;
-      for (; k + 1 < ny; k += 2) {
-        even += load(G + ld * k + kWidth * l) * in[k];
-        odd += load(G + ld * (k + 1) + kWidth * l) * in[k + 1];
+    if constexpr (LANES == 0) {
+      const int ld = ld_runtime, lanes = ld / kWidth;
+      for (int l = 0; l < lanes; ++l) {
+        Lane even = base ? load(base + kWidth * l) : Lane{}, odd = Lane{};
+        int k = 0;
+        for (; k + 1 < ny; k += 2) {
+          even += load(G + ld * k + kWidth * l) * in[k];
+          odd += load(G + ld * (k + 1) + kWidth * l) * in[k + 1];
+        }
+        if (k < ny) even += load(G + ld * k + kWidth * l) * in[k];
+        store(out + kWidth * l, even + odd);
       }
-      if (k < ny) even += load(G + ld * k + kWidth * l) * in[k];
-      store(out + kWidth * l, even + odd);
+    } else {
+      constexpr int ld = kWidth * LANES;
+      Lane even[LANES], odd[LANES];
+      for (int l = 0; l < LANES; ++l) {
+        even[l] = base ? load(base + kWidth * l) : Lane{};
+        odd[l] = Lane{};
+      }
+      int k = 0;
+#pragma GCC unroll 8
+      for (; k + 1 < ny; k += 2) {
+        const double a = in[k], b = in[k + 1];
+        for (int l = 0; l < LANES; ++l) {
+          even[l] += load(G + ld * k + kWidth * l) * a;
+          odd[l] += load(G + ld * (k + 1) + kWidth * l) * b;
+        }
+      }
+      if (k < ny)
+        for (int l = 0; l < LANES; ++l) even[l] += load(G + ld * k + kWidth * l) * in[k];
+      for (int l = 0; l < LANES; ++l) store(out + kWidth * l, even[l] + odd[l]);
     }
   }
 };
