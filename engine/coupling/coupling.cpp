@@ -26,8 +26,8 @@ void Coupling::compute_porosity(const Particles& p, bool periodic, std::vector<d
   CellShares shares;
   for (std::size_t k = 0; k < p.size(); ++k) {
     porosity_cells_(grid_, p.x[k], p.y[k], periodic, shares);
-    for (int n = 0; n < shares.count; ++n)
-      solid_volume[shares.cell[n]] += params_.particle_volume * shares.weight[n] / shares.total;
+    const double per_weight = params_.particle_volume / shares.total;  // one division a particle
+    for (int n = 0; n < shares.count; ++n) solid_volume[shares.cell[n]] += per_weight * shares.weight[n];
   }
   const double cell_volume = grid_.cell_volume();
   for (std::size_t c = 0; c < porosity.size(); ++c)

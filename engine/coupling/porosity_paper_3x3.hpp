@@ -15,15 +15,19 @@ namespace pneumap {
 
 inline void paper_3x3_cells(const GasGrid& g, double x, double y, bool periodic, CellShares& out) {
   out.clear();
-  const int c = cell_holding(g, x, y);
-  const int i = c % g.nx, j = c / g.nx;
+  // The cell holding the centre (cell_holding's, as its column and row:
+  // no integer division on this path, which runs per particle per fluid step).
+  const int i = std::clamp(static_cast<int>(std::floor(x / g.h)), 0, g.nx - 1);
+  const int j = std::clamp(static_cast<int>(std::floor(y / g.h)), 0, g.ny - 1);
   for (int dj = -1; dj <= 1; ++dj) {
     const int jj = j + dj;
     if (jj < 0 || jj >= g.ny) continue;
     for (int di = -1; di <= 1; ++di) {
-      int ii = i + di;
-      if (periodic) ii = (ii + g.nx) % g.nx;
-      else if (ii < 0 || ii >= g.nx) continue;
+      int ii = i + di;  // -1 .. nx
+      if (ii < 0 || ii >= g.nx) {
+        if (!periodic) continue;
+        ii += ii < 0 ? g.nx : -g.nx;  // wrapped across the periodic ends
+      }
       out.add(g.cell(ii, jj), 1.0);
     }
   }

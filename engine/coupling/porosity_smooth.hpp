@@ -66,8 +66,10 @@ inline SmoothAxis smooth_axis(double u, double h, int n, bool wrap) {
   const double w[3] = {0.5 * (1 - s), 0.5, 0.5 * s};
   for (int k = 0; k < 3; ++k) {
     int c = i + k - 1;
-    if (wrap) c = (c % n + n) % n;
-    else if (c < 0 || c >= n) c = i;  // the mirror image of the cell beyond is the edge cell itself
+    if (c < 0 || c >= n) {  // c is -1 or n
+      if (wrap) c += c < 0 ? n : -n;
+      else c = i;  // the mirror image of the cell beyond is the edge cell itself
+    }
     a.add(c, w[k]);
   }
   return a;
