@@ -35,6 +35,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "engine/gas/gas_lines.hpp"
 #include "engine/gas/gas_pressure.hpp"
@@ -112,8 +113,8 @@ struct GasSolver::Work {
     for (auto* a : {&mass_source, &p_corr, &p_prev}) a->assign(nc, 0.0);
     p_outlet.assign(g.ny, 0.0);
     zero_row.assign(g.nx + 1, 0.0);
-    for (auto* m : {&mom_u, &still_u}) m->resize(g.nx + 1, g.ny);
-    for (auto* m : {&mom_v, &still_v}) m->resize(g.nx, g.ny + 1);
+    for (auto* m : {&mom_u, &still_u, &kept_u}) m->resize(g.nx + 1, g.ny);
+    for (auto* m : {&mom_v, &still_v, &kept_v}) m->resize(g.nx, g.ny + 1);
   }
   std::vector<double> eps_u, eps_v, eps_u_old, eps_v_old;  // face porosity, now and last step
   std::vector<double> flux_u, flux_v;  // kg/(m s): rho eps_f u h through each face
@@ -123,6 +124,9 @@ struct GasSolver::Work {
   FivePointSystem still_u, still_v;
   std::vector<double> arm_u, arm_v;    // m: eps h, the pressure difference's lever
   FivePointSystem mom_u, mom_v;        // the whole under-relaxed equations
+  // The equations of the fields as the last step left them, assembled to
+  // weigh the extrapolated start against (step 1), kept for when they win.
+  FivePointSystem kept_u, kept_v;
   std::vector<double> d_u, d_v;        // SIMPLE's u' = d (p'_W - p'_E), as factorised
   std::vector<double> p_outlet;        // Pa, the fixed pressure at x = length, per row
   std::vector<double> mass_source, p_corr;
@@ -768,10 +772,14 @@ GasStepReport GasSolver::step(double dt) {
   prepare_momentum(dt);
   // The residual of the fields as the last step left them, to weigh the
   // extrapolated start against (warm_start).
-  double unextrapolated = -1;
+  double unextrapolated = -1, kept_ru = 0, kept_rv = 0;
   if (extrapolates()) {
     mass_fluxes();
-    unextrapolated = assemble_u() + assemble_v();
+    kept_ru = assemble_u();
+    kept_rv = assemble_v();
+    unextrapolated = kept_ru + kept_rv;
+    std::swap(w.mom_u, w.kept_u);
+    std::swap(w.mom_v, w.kept_v);
   }
   warm_start(dt);
   last_dt_ = dt;
@@ -790,7 +798,10 @@ GasStepReport GasSolver::step(double dt) {
       v = v_old_;
       p = w.p_prev;
       mass_fluxes();
-      assemble();
+      std::swap(w.mom_u, w.kept_u);  // their equations, assembled above
+      std::swap(w.mom_v, w.kept_v);
+      ru = kept_ru;
+      rv = kept_rv;
       ++w.unextrapolated_starts;
     }
     if (it == 0 && settings_.pressure_predictor && w.factorised) {  // step 1b; the start's fluxes are current

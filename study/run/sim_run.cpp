@@ -111,6 +111,11 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
     j.field("simple_iterations_mean",
             g.fluid_steps > 0 ? static_cast<double>(g.simple_iterations) / g.fluid_steps : 0.0);
     j.field("roundoff_steps", g.roundoff_steps);
+    // How the steps started and how often the pressure correction was
+    // factorised anew (engine/gas/gas_solver.cpp, steps 1, 1b and 3c).
+    j.field("unextrapolated_starts", sim.gas()->unextrapolated_starts());
+    j.field("predicted_starts", sim.gas()->predicted_starts());
+    j.field("factorisations", sim.gas()->factorisations());
     j.field("wall_seconds", g.wall_seconds);
     j.field("wall_share", wall_seconds > 0 ? g.wall_seconds / wall_seconds : 0.0);
     j.field("pressure_drop_mean", g.pressure_drop_mean());
