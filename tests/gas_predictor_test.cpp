@@ -18,6 +18,7 @@ namespace {
 
 struct BedRun {
   long iterations = 0, predicted = 0;
+  long predicted_settling = 0;  // of those, before the particles move
   int unconverged = 0;
   double drop = 0;
   std::vector<double> u, p;
@@ -65,6 +66,7 @@ BedRun run_bed(bool predictor) {
       gas.drag_y[c] = bed ? kBed * uy : 0.0;
     }
     const GasStepReport rep = gas.step(kDt);
+    if (n == 99) r.predicted_settling = gas.predicted_starts();
     if (n >= 100) {
       r.iterations += rep.iterations;
       r.unconverged += !rep.converged;
@@ -89,10 +91,16 @@ TEST(GasPredictor, JumpingContinuitySourceConvergesInFewerIterationsToTheSameFie
               "largest difference u %.3g m/s, p %.3g Pa of %.3g\n",
               without.iterations, with.iterations, without.drop, with.drop, du, dp, pmax);
   EXPECT_EQ(without.predicted, 0);
-  EXPECT_EQ(with.predicted, 299);  // every step after the first, which has no factorisation yet
+  // The predictor runs where the start is far from continuity: in every
+  // step whose porosity jumps, and not once the flow has set up over the
+  // still bed (the first step has no factorisation to predict with).
+  std::printf("predicted starts: %ld while the flow sets up (steps 1-99), %ld with the crossings (100-299)\n",
+              with.predicted_settling, with.predicted - with.predicted_settling);
+  EXPECT_EQ(with.predicted - with.predicted_settling, 200);
+  EXPECT_EQ(with.predicted_settling, 0);
   EXPECT_EQ(without.unconverged, 0);
   EXPECT_EQ(with.unconverged, 0);
-  // Fewer iterations: measured 1201 -> 1020 here, and a fifth fewer in
+  // Fewer iterations: measured 1203 -> 1020 here, and a fifth fewer in
   // the paper's coupled cases (7.0 -> 5.6 a step); without the predictor
   // the two runs are the same and this fails.
   EXPECT_LT(with.iterations, 0.9 * without.iterations);

@@ -72,7 +72,11 @@ void Coupling::prepare_drag(Particles& p, const GasSolver& gas) {
       double ux, uy;
       gas.velocity_at(p.x[k], p.y[k], ux, uy);
       const double eps = porosity_[cell_of(p.x[k], p.y[k])];
-      const double slip = std::hypot(ux - p.vx[k], uy - p.vy[k]);
+      // |u - v| as the root of the sum of squares: slips are far from
+      // overflow (1e154 m/s), and std::hypot's care for it took 2.3 % of
+      // the paper's horizontal 30 m/s / 0.24 case (perf), 23 ns a call.
+      const double sx = ux - p.vx[k], sy = uy - p.vy[k];
+      const double slip = std::sqrt(sx * sx + sy * sy);
       p.gas_ux[k] = ux;
       p.gas_uy[k] = uy;
       p.gas_porosity[k] = eps;

@@ -71,6 +71,16 @@ constexpr double kCouplingDrift = 0.05;
 // the paper's cases take 4 to 15.
 constexpr int kRoundoffCheckFrom = 20;
 
+// The pressure predictor (step 1b) runs where the start's continuity
+// imbalance is above this many tolerances: an outer iteration cuts the
+// residuals 20- to 30-fold, so a start within it converges as fast
+// without the predictor's solve and assembly (about 8 % of a step).
+constexpr double kPredictAbove = 30;
+
+// How often the start is weighed (step 1): every this many steps, the
+// verdict holding for the steps between.
+constexpr int kStartReview = 8;
+
 // Where a point falls between interpolation nodes: between node lo and
 // lo + 1, at fraction t.
 struct Bracket {
@@ -136,6 +146,10 @@ struct GasSolver::Work {
   std::vector<double> du, dv;          // the last velocity correction d (p'_W - p'_E)
   bool have_history = false;
   double last_cfl = 0;
+  // The start's verdict (step 1): whether the extrapolation won the last
+  // weighing, and the steps left until the next one.
+  bool extrapolation_won = true;
+  int steps_to_review = 0;
   bool factorised = false;   // the pressure correction holds a factorisation
   long factorisations = 0;
   long unextrapolated_starts = 0;  // steps that started from the last step's fields
@@ -190,6 +204,8 @@ void GasSolver::start_uniform() {
   // there before the gas started, it did not appear in one step.
   have_porosity_old_ = false;
   work_->have_history = false;
+  work_->extrapolation_won = true;
+  work_->steps_to_review = 0;
 }
 
 void GasSolver::set_threads(int n) {
@@ -247,9 +263,9 @@ bool GasSolver::extrapolates() const {
   return w.have_history && last_dt_ > 0 && w.last_cfl <= 1.0;
 }
 
-void GasSolver::warm_start(double dt) {
+void GasSolver::warm_start(double dt, bool extrapolate) {
   Work& w = *work_;
-  if (extrapolates()) {
+  if (extrapolate) {
     const double r = dt / last_dt_;
     for (std::size_t f = 0; f < u.size(); ++f) u[f] += r * (u[f] - w.u_prev[f]);
     for (std::size_t f = 0; f < v.size(); ++f) v[f] += r * (v[f] - w.v_prev[f]);
@@ -771,9 +787,13 @@ GasStepReport GasSolver::step(double dt) {
   face_porosities();
   prepare_momentum(dt);
   // The residual of the fields as the last step left them, to weigh the
-  // extrapolated start against (warm_start).
+  // extrapolated start against (warm_start), every kStartReview steps; the
+  // steps between take the last weighing's verdict unweighed.
+  const bool may_extrapolate = extrapolates();
+  const bool weigh = may_extrapolate && w.steps_to_review == 0;
+  if (may_extrapolate) w.steps_to_review = weigh ? kStartReview - 1 : w.steps_to_review - 1;
   double unextrapolated = -1, kept_ru = 0, kept_rv = 0;
-  if (extrapolates()) {
+  if (weigh) {
     mass_fluxes();
     kept_ru = assemble_u();
     kept_rv = assemble_v();
@@ -781,7 +801,10 @@ GasStepReport GasSolver::step(double dt) {
     std::swap(w.mom_u, w.kept_u);
     std::swap(w.mom_v, w.kept_v);
   }
-  warm_start(dt);
+  const bool extrapolate = may_extrapolate && (weigh || w.extrapolation_won);
+  warm_start(dt, extrapolate);
+  if (may_extrapolate && !extrapolate) ++w.unextrapolated_starts;
+  if (weigh) w.extrapolation_won = true;  // unless the weighing below says otherwise
   last_dt_ = dt;
   const double mass_scale = flux_scale(), mom_scale = momentum_scale();
   const bool pipe = settings_.boundary == GasBoundary::pipe;
@@ -803,8 +826,12 @@ GasStepReport GasSolver::step(double dt) {
       ru = kept_ru;
       rv = kept_rv;
       ++w.unextrapolated_starts;
+      w.extrapolation_won = false;
     }
-    if (it == 0 && settings_.pressure_predictor && w.factorised) {  // step 1b; the start's fluxes are current
+    // Step 1b, where the start is far from this step's continuity (the
+    // start's fluxes are current).
+    if (it == 0 && settings_.pressure_predictor && w.factorised &&
+        continuity_source(dt) > kPredictAbove * settings_.tolerance * mass_scale) {
       pressure_correction(dt);
       mass_fluxes();
       assemble();

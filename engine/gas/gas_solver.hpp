@@ -224,7 +224,7 @@ class GasSolver {
   std::unique_ptr<Work> work_;
 
   bool extrapolates() const;
-  void warm_start(double dt);
+  void warm_start(double dt, bool extrapolate);
   void face_porosities();
   void prepare_momentum(double dt);
   void mass_fluxes();
