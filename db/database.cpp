@@ -234,10 +234,26 @@ int Database::reset_running(std::int64_t study_id) {
 }
 
 std::optional<ClaimedRun> Database::claim_next(std::int64_t study_id) {
+  return claim_next(study_id, [](const std::string&) { return 0.0; });
+}
+
+std::optional<ClaimedRun> Database::claim_next(std::int64_t study_id,
+                                               const std::function<double(const std::string&)>& rank) {
   Transaction t(db_);
-  Statement q(db_, "SELECT id, case_key, scene FROM runs WHERE study_id = ?1 AND status = 'pending' ORDER BY id LIMIT 1");
-  if (!q.bind(1, study_id).step()) return std::nullopt;
-  ClaimedRun c{q.integer(0), q.text(1), q.text(2)};
+  Statement q(db_, "SELECT id, case_key, scene FROM runs WHERE study_id = ?1 AND status = 'pending' ORDER BY id");
+  q.bind(1, study_id);
+  std::optional<ClaimedRun> best;
+  double best_rank = 0;
+  while (q.step()) {
+    const std::string key = q.text(1);
+    const double r = rank(key);
+    if (!best || r > best_rank) {
+      best = ClaimedRun{q.integer(0), key, q.text(2)};
+      best_rank = r;
+    }
+  }
+  if (!best) return std::nullopt;
+  const ClaimedRun c = *best;
   Statement(db_, "UPDATE runs SET status = 'running', started = ?2 WHERE id = ?1")
       .bind(1, c.id)
       .bind(2, now_utc())

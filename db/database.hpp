@@ -12,6 +12,7 @@
 // back to `pending` (reset_running) and they run again.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -125,8 +126,12 @@ class Database {
   void set_expected(std::int64_t study_id, const std::vector<ExpectedRow>& rows);
   // Cases left `running` by a sweep that was killed go back to `pending`.
   int reset_running(std::int64_t study_id);
-  // Takes the next pending case of the study and marks it running.
+  // Takes the next pending case of the study and marks it running: the
+  // first added, or, with a rank, the pending case whose key ranks highest
+  // (ties: the first added).
   std::optional<ClaimedRun> claim_next(std::int64_t study_id);
+  std::optional<ClaimedRun> claim_next(std::int64_t study_id,
+                                       const std::function<double(const std::string& case_key)>& rank);
   // Puts a claimed case back (a sweep stopped by Ctrl-C).
   void release(std::int64_t run_id);
   // Records a case's results in one transaction.

@@ -574,6 +574,27 @@ TEST(Cli, RunGivesALoneCaseTheSpareCores) {
   EXPECT_EQ(number_of(read_json(dir / "results/one/contact.friction=0.3/summary.json"), "threads"), 1);
 }
 
+// A sweep starts its costliest case first (study/run/case_cost.hpp), so
+// that it does not end with its longest case running alone: with one job
+// the cases finish in the order of their particle counts, largest first,
+// not in the study file's order.
+TEST(Cli, RunStartsTheCostliestCaseFirst) {
+  TempDir dir;
+  dir.write("base.yaml", "pipe: {orientation: horizontal, length: 0.2, diameter: 0.04}\n"
+                         "particles: {count: 20, init: random}\ntime: {duration: 0.02}\noutput: {every: 0.01}\n");
+  const std::string study =
+      dir.write("order.yaml", "study: order\nscene: base.yaml\nsweep: {particles.count: [20, 80, 40]}\n");
+  const Result r = dir.run("run " + shell_quote(study) + " -j 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::size_t first = r.err.find("particles.count=80: done"), second = r.err.find("particles.count=40: done"),
+                    third = r.err.find("particles.count=20: done");
+  ASSERT_NE(first, std::string::npos) << r.err;
+  ASSERT_NE(second, std::string::npos) << r.err;
+  ASSERT_NE(third, std::string::npos) << r.err;
+  EXPECT_LT(first, second) << r.err;
+  EXPECT_LT(second, third) << r.err;
+}
+
 // A sweep killed with SIGKILL part-way, then started again, ends with
 // every case done exactly once and none that was done run again.
 TEST(Cli, RunKilledPartWayResumesWithNothingLost) {

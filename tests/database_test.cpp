@@ -51,6 +51,26 @@ TEST_F(DatabaseTest, RefusesANewerSchema) {
   EXPECT_THROW(Database(path_, Database::Mode::read_write), DatabaseError);
 }
 
+// With a rank, the pending case that ranks highest is claimed first, ties
+// going to the first added; without, the first added.
+TEST_F(DatabaseTest, RunsAreClaimedByRankThenInTheOrderAdded) {
+  Database db(path_, Database::Mode::read_write);
+  const auto study = db.ensure_study("sweep", "spec");
+  db.add_pending_runs(study, rows(4));
+  const auto keys = db.query("SELECT case_key FROM runs ORDER BY id");
+  ASSERT_EQ(keys.rows.size(), 4u);
+  const std::string k0 = *keys.rows[0][0], k1 = *keys.rows[1][0], k2 = *keys.rows[2][0], k3 = *keys.rows[3][0];
+  const auto rank = [&](const std::string& key) { return key == k2 ? 3.0 : key == k0 ? 1.0 : key == k3 ? 1.0 : 0.5; };
+  const auto a = db.claim_next(study, rank), b = db.claim_next(study, rank);
+  const auto c = db.claim_next(study), d = db.claim_next(study, rank);
+  ASSERT_TRUE(a && b && c && d);
+  EXPECT_EQ(a->case_key, k2);  // the highest rank
+  EXPECT_EQ(b->case_key, k0);  // tied with k3, added first
+  EXPECT_EQ(c->case_key, k1);  // no rank: the first added of those left
+  EXPECT_EQ(d->case_key, k3);
+  EXPECT_FALSE(db.claim_next(study, rank));
+}
+
 TEST_F(DatabaseTest, RunsAreClaimedOnceFinishedInOneGoAndResumed) {
   Database db(path_, Database::Mode::read_write);
   const auto study = db.ensure_study("sweep", "spec");

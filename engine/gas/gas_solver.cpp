@@ -5,9 +5,9 @@
 //
 // One step:
 //   1. the first iterate: the last two steps extrapolated in time;
-//   1b. with pressure_predictor, that iterate projected onto this step's
-//      continuity (steps c and d below, with the last step's
-//      factorisation) before the first momentum solve;
+//   1b. with pressure_predictor, where that iterate is far from this
+//      step's continuity, its projection onto it (steps c and d below,
+//      with the last step's factorisation) before the first momentum solve;
 //   2. face porosities (the average of the two cells beside a face; a
 //      boundary face takes its cell's), now and at the previous step, and
 //      the terms of (17) that stay fixed through the step (diffusion,
@@ -255,7 +255,9 @@ double GasSolver::momentum_scale() const {
 // particles' porosity jumps from cell to cell, the last step's fields
 // carry that step's jumps and doubling them is worse than keeping them
 // (step() then takes the fields as they are: whichever of the two has the
-// smaller momentum residual). Only while the steps resolve the motion
+// smaller momentum residual, weighed every kStartReview steps; the
+// unextrapolated start wins 91 % of the weighings in the paper's cases,
+// the extrapolated one nearly all in the bench). Only while the steps resolve the motion
 // (the last step's CFL at most 1): a step of many transit times is nearly
 // a steady solve, and its fields are the better guess for the next.
 bool GasSolver::extrapolates() const {

@@ -104,8 +104,11 @@ struct GasSettings {
   // already holds the new pulses. Measured (one seed, 0.2 s and 0.1 s of
   // gas): outer iterations a step 7.02 -> 5.63 there, 6.36 -> 5.14 in the
   // horizontal 30 m/s / 0.24 case; the bench's creeping bed, whose
-  // porosity drifts smoothly, takes 4.08 either way. It changes where the
-  // iterations start, not where they stop (the same tolerance).
+  // porosity drifts smoothly, takes 4.08 either way. So it runs only where
+  // the start's continuity imbalance is above 30 tolerances (gas_solver.cpp,
+  // kPredictAbove): nearly every step of the paper's cases, none of the
+  // bench's. It changes where the iterations start, not where they stop
+  // (the same tolerance).
   bool pressure_predictor = true;
   // Patankar's under-relaxation of u and v, and of the pressure correction.
   // Measured on the 250 x 10 pipe with a creeping bed at fluid_dt 1e-4

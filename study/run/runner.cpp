@@ -17,6 +17,7 @@
 #include "db/database.hpp"
 #include "engine/initial.hpp"
 #include "pneumap/version.hpp"
+#include "study/run/case_cost.hpp"
 #include "study/run/classify_frames.hpp"
 #include "study/run/sim_run.hpp"
 
@@ -122,6 +123,14 @@ RunSummary run_study(const Study& study, const RunOptions& opt) {
 
   std::map<std::string, const StudyCase*> by_key;
   for (const StudyCase& c : study.cases) by_key[c.key] = &c;
+  // The costliest pending case starts first (case_cost.hpp), so that the
+  // sweep does not end with its longest case running alone.
+  std::map<std::string, double> cost;
+  for (const StudyCase& c : study.cases) cost[c.key] = estimated_case_seconds(c.scene);
+  const auto rank = [&cost](const std::string& key) {
+    const auto it = cost.find(key);
+    return it == cost.end() ? 0.0 : it->second;
+  };
   const int total = static_cast<int>(study.cases.size());
   const int jobs = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
   const bool terminal = !opt.quiet && isatty(STDERR_FILENO);
@@ -148,7 +157,7 @@ RunSummary run_study(const Study& study, const RunOptions& opt) {
   auto work = [&] {
     Database db(summary.db_path, Database::Mode::read_write);
     while (!(opt.cancel && opt.cancel->load())) {
-      const std::optional<ClaimedRun> run = db.claim_next(study_id);
+      const std::optional<ClaimedRun> run = db.claim_next(study_id, rank);
       if (!run) return;
       const auto it = by_key.find(run->case_key);
       RunResult result;
