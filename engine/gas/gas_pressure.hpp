@@ -20,7 +20,12 @@
 // SimplicialLDLT 144 us and 35 us; CG with incomplete Cholesky 175
 // iterations, 5-6 ms a solve; ADI stalls (residual 3e-3 of the source
 // after 200 sweeps, 11 ms). 2026-12-17, a slower day, this two-ended one:
-// 83 us and 13.5 us, against SimplicialLDLT's 247 us and 50 us. Cost
+// 83 us and 13.5 us, against SimplicialLDLT's 247 us and 50 us; that
+// evening the block product with its k loop outside the lanes, 12.8 us a
+// solve against 15.7 a minute before. Even with the chains' dependencies
+// cut (a timing experiment, wrong results) it took 13 us: the solve is
+// bound by throughput (it reads the inverses, 2 x 240 kB here, once each
+// way), not by the chains' latency. Cost
 // grows as nx ny^3 to factorise and nx ny^2 to solve: meant for grids
 // whose columns are short (the cavity's 64 x 64 is still quick).
 
