@@ -101,7 +101,8 @@ void BM_GasStep(benchmark::State& state) {
     gas.step(kDt);
   }
   long iterations = 0, steps = 0, unconverged = 0;
-  const long factorised_before = gas.factorisations(), kept_before = gas.unextrapolated_starts();
+  const long factorised_before = gas.factorisations(), kept_before = gas.unextrapolated_starts(),
+             predicted_before = gas.predicted_starts();
   for (auto _ : state) {
     state.PauseTiming();
     feed_bed(gas, t);
@@ -119,6 +120,7 @@ void BM_GasStep(benchmark::State& state) {
   state.counters["unconverged_steps"] = static_cast<double>(unconverged);
   state.counters["unextrapolated_starts"] = static_cast<double>(gas.unextrapolated_starts() - kept_before) / steps;
   state.counters["factorisations_per_step"] = static_cast<double>(gas.factorisations() - factorised_before) / steps;
+  state.counters["predicted_starts"] = static_cast<double>(gas.predicted_starts() - predicted_before) / steps;
 }
 BENCHMARK(BM_GasStep)->Arg(10)->Arg(30)->Unit(benchmark::kMicrosecond);
 
