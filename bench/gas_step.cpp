@@ -16,7 +16,9 @@
 //    would supply them. The flow develops for 0.1 s (one transit) before
 //    timing; refreshing the bed between steps is not timed. Counters:
 //    SIMPLE iterations per step, time per iteration.
-// 2. BM_Pressure*: the pressure-correction equation of that pipe (its
+// 2. BM_GasLength: the same step at 10 m/s in pipes of 250 to 4000 cells
+//    (1 to 16 m): time per cell and outer iteration, the gas alone.
+// 3. BM_Pressure*: the pressure-correction equation of that pipe (its
 //    couplings rho eps_f h d with SIMPLE's d = eps_f h / aP at aP of a
 //    u face there) by each candidate: the block-tridiagonal Thomas solver
 //    the engine uses, Eigen's SimplicialLDLT (AMD ordering, symbolic
@@ -48,9 +50,9 @@ constexpr double kDt = 1e-4;
 constexpr double kBedSpeed = 0.5;  // m/s
 constexpr double kDiameter = 2.8e-3;
 
-GasGrid pipe_grid() {
+GasGrid pipe_grid(int nx = 250) {
   GasGrid g;
-  g.nx = 250;
+  g.nx = nx;
   g.ny = 10;
   g.h = 4e-3;
   g.thickness = 2.8e-3;
@@ -123,6 +125,37 @@ void BM_GasStep(benchmark::State& state) {
   state.counters["predicted_starts"] = static_cast<double>(gas.predicted_starts() - predicted_before) / steps;
 }
 BENCHMARK(BM_GasStep)->Arg(10)->Arg(30)->Unit(benchmark::kMicrosecond);
+
+// The same step at 10 m/s in pipes of 250 to 4000 cells (1 to 16 m, the
+// bed repeating every metre): whether the gas's cost is linear in its
+// cells without particles beside it (bench/scaling.sh measures it in
+// coupled runs). Counter: time per cell and outer iteration.
+void BM_GasLength(benchmark::State& state) {
+  GasSettings s;
+  s.inlet_velocity = 10.0;
+  s.gravity[1] = -9.81;
+  GasSolver gas(pipe_grid(static_cast<int>(state.range(0))), s);
+  gas.start_uniform();
+  double t = 0;
+  for (int n = 0; n < 200; ++n, t += kDt) {
+    feed_bed(gas, t);
+    gas.step(kDt);
+  }
+  long iterations = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    feed_bed(gas, t);
+    t += kDt;
+    state.ResumeTiming();
+    iterations += gas.step(kDt).iterations;
+    benchmark::DoNotOptimize(gas.u.data());
+  }
+  const double cells = static_cast<double>(gas.grid().nx) * gas.grid().ny;
+  state.counters["iterations_per_step"] = static_cast<double>(iterations) / state.iterations();
+  state.counters["time_per_cell_iteration"] = benchmark::Counter(
+      static_cast<double>(iterations) * cells, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_GasLength)->Arg(250)->Arg(1000)->Arg(2000)->Arg(4000)->Unit(benchmark::kMicrosecond);
 
 // The pressure-correction couplings of the bed pipe at 10 m/s.
 struct Couplings {
