@@ -106,9 +106,10 @@ struct GasSettings {
   // horizontal 30 m/s / 0.24 case; the bench's creeping bed, whose
   // porosity drifts smoothly, takes 4.08 either way. So it runs only where
   // the start's continuity imbalance is above 30 tolerances (gas_solver.cpp,
-  // kPredictAbove): nearly every step of the paper's cases (98-99 %), 3 %
-  // of the bench's at 10 m/s and all of them at 30 m/s (7 iterations
-  // either way). It changes where the iterations start, not where they
+  // kPredictAbove): nearly every step of the paper's cases (99.4 % and
+  // 99.96 % of horizontal 30 / 0.24's and vertical 24 / 0.32's), 3 % of
+  // the bench's at 10 m/s and all of them at 30 m/s (7 iterations either
+  // way). It changes where the iterations start, not where they
   // stop (the same tolerance).
   bool pressure_predictor = true;
   // Patankar's under-relaxation of u and v, and of the pressure correction.
