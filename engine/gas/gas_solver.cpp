@@ -771,11 +771,16 @@ void GasSolver::neighbour_correction() {
 // fluxes of those velocities (mass_fluxes() since they last changed).
 // Returns the largest cell imbalance before it (continuity_source).
 double GasSolver::pressure_correction(double dt) {
-  Work& w = *work_;
   const double imbalance = continuity_source(dt);
+  correct_from_source();
+  return imbalance;
+}
+
+// Step c's solve and step d, from the source continuity_source() left.
+void GasSolver::correct_from_source() {
+  Work& w = *work_;
   w.pressure.solve(w.mass_source, w.p_corr);
   correct();
-  return imbalance;
 }
 
 GasStepReport GasSolver::step(double dt) {
@@ -831,10 +836,11 @@ GasStepReport GasSolver::step(double dt) {
       w.extrapolation_won = false;
     }
     // Step 1b, where the start is far from this step's continuity (the
-    // start's fluxes are current).
+    // start's fluxes are current; the source just computed is the one the
+    // correction needs).
     if (it == 0 && settings_.pressure_predictor && w.factorised &&
         continuity_source(dt) > kPredictAbove * settings_.tolerance * mass_scale) {
-      pressure_correction(dt);
+      correct_from_source();
       mass_fluxes();
       assemble();
       ++w.predicted_starts;

@@ -240,6 +240,7 @@ class GasSolver {
   void correct();
   void neighbour_correction();
   double pressure_correction(double dt);
+  void correct_from_source();
   double flux_scale() const;
   double momentum_scale() const;
 };
