@@ -240,7 +240,7 @@ std::optional<ClaimedRun> Database::claim_next(std::int64_t study_id) {
 std::optional<ClaimedRun> Database::claim_next(std::int64_t study_id,
                                                const std::function<double(const std::string&)>& rank) {
   Transaction t(db_);
-  Statement q(db_, "SELECT id, case_key, scene FROM runs WHERE study_id = ?1 AND status = 'pending' ORDER BY id");
+  Statement q(db_, "SELECT id, case_key FROM runs WHERE study_id = ?1 AND status = 'pending' ORDER BY id");
   q.bind(1, study_id);
   std::optional<ClaimedRun> best;
   double best_rank = 0;
@@ -248,11 +248,13 @@ std::optional<ClaimedRun> Database::claim_next(std::int64_t study_id,
     const std::string key = q.text(1);
     const double r = rank(key);
     if (!best || r > best_rank) {
-      best = ClaimedRun{q.integer(0), key, q.text(2)};
+      best = ClaimedRun{q.integer(0), key, {}};
       best_rank = r;
     }
   }
   if (!best) return std::nullopt;
+  Statement scene(db_, "SELECT scene FROM runs WHERE id = ?1");  // the chosen case's only
+  if (scene.bind(1, best->id).step()) best->scene = scene.text(0);
   const ClaimedRun c = *best;
   Statement(db_, "UPDATE runs SET status = 'running', started = ?2 WHERE id = ?1")
       .bind(1, c.id)

@@ -31,4 +31,13 @@ int count_of_loading(const SceneParams& s, double loading) {
   return static_cast<int>(std::lround(loading * max_packing_fraction / particle_volume_share(s)));
 }
 
+GasGrid gas_grid_of(const SceneParams& s) {
+  GasGrid grid;
+  grid.h = s.gas.cell;
+  grid.nx = static_cast<int>(std::lround(s.pipe.length / grid.h));
+  grid.ny = static_cast<int>(std::lround(s.pipe.diameter / grid.h));
+  grid.thickness = s.pipe.thickness;
+  return grid;
+}
+
 }  // namespace pneumap

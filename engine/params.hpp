@@ -156,5 +156,8 @@ double particle_inertia(const ParticleParams& p);  // 2/5 m R^2, kg m^2
 inline constexpr double max_packing_fraction = 0.65;
 double loading_of_count(const SceneParams& s, int count);
 int count_of_loading(const SceneParams& s, double loading);
+// The gas grid of a scene with gas: square cells of gas.cell, as many as
+// fit the pipe's length and diameter to the nearest whole number.
+GasGrid gas_grid_of(const SceneParams& s);
 
 }  // namespace pneumap

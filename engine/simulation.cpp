@@ -86,11 +86,7 @@ Simulation::Simulation(const SceneParams& scene, const std::vector<ParticleInit>
   if (scene.gas.enabled) {
     // Decision: before gas.start the gas is at rest and the particles
     // settle freely (the paper's settling stage): no gas stage runs.
-    GasGrid grid;
-    grid.h = scene.gas.cell;
-    grid.nx = static_cast<int>(std::lround(scene.pipe.length / grid.h));
-    grid.ny = static_cast<int>(std::lround(scene.pipe.diameter / grid.h));
-    grid.thickness = scene.pipe.thickness;
+    const GasGrid grid = gas_grid_of(scene);
     GasSettings gs = GasSettings::relaxed_for(scene.gas.algorithm);
     gs.density = scene.gas.density;
     gs.viscosity = scene.gas.viscosity;

@@ -68,9 +68,9 @@ std::string check_report(const std::string& path, const SceneParams& s) {
   // duration/dt = 1000.0000001 from counting a step that is not there.
   line("steps", fmt::format("{}", static_cast<long long>(std::ceil(s.time.duration / s.time.dt * (1 - 1e-12)))));
   if (s.gas.enabled) {
+    const GasGrid grid = gas_grid_of(s);
     line("gas", fmt::format("{} m/s from t = {} s, {} x {} cells of {} m", num(s.gas.velocity), num(s.gas.start),
-                            std::lround(s.pipe.length / s.gas.cell), std::lround(s.pipe.diameter / s.gas.cell),
-                            num(s.gas.cell)));
+                            grid.nx, grid.ny, num(s.gas.cell)));
     if (s.time.fluid_dt_auto) {
       // The first fluid step, at the inlet velocity (later ones follow the gas).
       const long n = cfl_fluid_substeps(s, s.gas.velocity);
