@@ -182,9 +182,10 @@ void NeighbourList::find_wall_candidates(const Particles& p) {
   // A particle moves less than skin/2 before the next rebuild, so one
   // farther than R + skin from every wall cannot reach one.
   const double reach = 0.5 * (cutoff_ - skin_) + skin_;
+  const double side_reach = reach + wall_reach_beyond_;
   wall_candidates.clear();
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const bool side = p.y[i] < reach || p.y[i] > width_ - reach;
+    const bool side = p.y[i] < side_reach || p.y[i] > width_ - side_reach;
     const bool end = !periodic_ && (p.x[i] < reach || p.x[i] > length_ - reach);
     if (side || end) wall_candidates.push_back(static_cast<std::int32_t>(i));
   }

@@ -21,6 +21,10 @@ class NeighbourList {
  public:
   // contact_distance: centre distance at first touch (2R); skin: extra reach.
   void configure(double length, double width, double contact_distance, double skin, bool periodic);
+  // How far beyond the wall a contact with it can reach (m): 0 for a flat
+  // wall; a rough one's held element can carry a particle that much higher
+  // (engine/contact/wall_roughness.hpp), and it must stay a candidate.
+  void set_wall_reach_beyond(double extra) { wall_reach_beyond_ = extra; }
 
   void rebuild(Particles& p);
   bool needs_rebuild(const Particles& p) const;
@@ -77,7 +81,7 @@ class NeighbourList {
   int cell_x(double x) const;
   int cell_y(double y) const;
 
-  double length_ = 1, width_ = 1, cutoff_ = 1, skin_ = 0;
+  double length_ = 1, width_ = 1, cutoff_ = 1, skin_ = 0, wall_reach_beyond_ = 0;
   bool periodic_ = false;
   int threads_ = 1;
   int nx_ = 1, ny_ = 1;

@@ -144,6 +144,9 @@ struct SceneParams {
   ParticleParams particles;
   ContactLaw contact;
   ContactLaw wall;
+  // deg: wall.roughness, the standard deviation of the pipe walls' virtual
+  // inclination per impact (engine/contact/wall_roughness.hpp); 0: smooth.
+  double wall_roughness = 0;
   GasParams gas;
   TimeParams time;
   OutputParams output;

@@ -13,6 +13,10 @@
 
 namespace pneumap {
 
+// A wall element's inclination while a particle touches no wall there
+// (any value outside [-pi, pi]).
+inline constexpr double kNoWallContact = 10.0;
+
 struct Particles {
   // Positions (m), velocities (m/s) and spin (rad/s, counter-clockwise).
   // v and omega are the velocity at the current time level: what the
@@ -37,6 +41,12 @@ struct Particles {
   // The normal force (N) of each wall contact at the last step, 0 when
   // there was none (the central dashpot and the release tail).
   std::vector<double> wall_normal_force[4];
+  // Rough pipe walls only (empty otherwise): the virtual wall element each
+  // particle is in contact with at y = 0 and y = D
+  // (engine/contact/wall_roughness.hpp): its inclination (rad, a turn of
+  // the wall's normal towards +x; kNoWallContact when none), and where it
+  // was met: the centre (m) and the overlap there (m).
+  std::vector<double> wall_inclination[2], wall_anchor_x[2], wall_anchor_y[2], wall_anchor_overlap[2];
   // Scenes with gas only (empty otherwise): what the coupling sampled at
   // the last fluid step: gas velocity at the centre, porosity, the drag
   // coefficient beta = |f_f|/|u - v|, the pressure-gradient force
@@ -47,8 +57,15 @@ struct Particles {
   std::size_t size() const { return x.size(); }
 
   void resize(std::size_t n) {
-    for (auto* a : arrays()) a->assign(is_gas_array(a) ? 0 : n, 0.0);
+    for (auto* a : arrays()) a->assign(is_gas_array(a) || is_rough_array(a) ? 0 : n, 0.0);
     id.resize(n);
+  }
+  // Allocates the wall elements (scenes with rough walls), none in contact.
+  void enable_rough_walls() {
+    for (int w = 0; w < 2; ++w) {
+      wall_inclination[w].assign(size(), kNoWallContact);
+      for (auto* a : {&wall_anchor_x[w], &wall_anchor_y[w], &wall_anchor_overlap[w]}) a->assign(size(), 0.0);
+    }
   }
   // Allocates the gas arrays (scenes with gas).
   void enable_gas() {
@@ -58,14 +75,23 @@ struct Particles {
 
   // Every per-particle double array, for permuting together (the gas ones
   // are empty in scenes without gas).
-  std::array<std::vector<double>*, 28> arrays() {
+  std::array<std::vector<double>*, 36> arrays() {
     return {&x,  &y,  &vx, &vy, &omega, &fx, &fy, &torque, &rolling_torque, &sx, &sy, &somega, &ax_last, &ay_last,
             &wall_history[0], &wall_history[1], &wall_history[2], &wall_history[3],
             &wall_normal_force[0], &wall_normal_force[1], &wall_normal_force[2], &wall_normal_force[3],
+            &wall_inclination[0], &wall_inclination[1], &wall_anchor_x[0], &wall_anchor_x[1],
+            &wall_anchor_y[0], &wall_anchor_y[1], &wall_anchor_overlap[0], &wall_anchor_overlap[1],
             &gas_ux, &gas_uy, &gas_porosity, &gas_beta, &pressure_fx, &pressure_fy};
   }
 
  private:
+  bool is_rough_array(const std::vector<double>* a) const {
+    for (int w = 0; w < 2; ++w)
+      if (a == &wall_inclination[w] || a == &wall_anchor_x[w] || a == &wall_anchor_y[w] ||
+          a == &wall_anchor_overlap[w])
+        return true;
+    return false;
+  }
   bool is_gas_array(const std::vector<double>* a) const {
     return a == &gas_ux || a == &gas_uy || a == &gas_porosity || a == &gas_beta || a == &pressure_fx ||
            a == &pressure_fy;

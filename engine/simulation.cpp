@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "engine/contact/rolling.hpp"
+#include "engine/contact/wall_roughness.hpp"
 #include "engine/names.hpp"
 #include "parallel.hpp"
 #include "stability.hpp"
@@ -73,6 +74,11 @@ Simulation::Simulation(const SceneParams& scene, const std::vector<ParticleInit>
   contact_.dt = dt_;
   contact_.length = scene.pipe.length;
   contact_.width = scene.pipe.diameter;
+  if (scene.wall_roughness > 0) {
+    contact_.wall_roughness = scene.wall_roughness * std::numbers::pi / 180.0;
+    contact_.roughness_seed = scene.particles.seed;
+    p_.enable_rough_walls();
+  }
 
   integ_.dt = dt_;
   integ_.inv_mass = 1.0 / mass_;
@@ -116,6 +122,7 @@ void Simulation::configure_ends(bool periodic) {
   const double d = scene_.particles.diameter;
   const double skin = scene_.gas.enabled ? neighbour_skin_conveyed : neighbour_skin_dry;
   neighbours_.configure(scene_.pipe.length, scene_.pipe.diameter, d, skin * d, periodic);
+  if (contact_.wall_roughness > 0) neighbours_.set_wall_reach_beyond(element_rise(contact_.wall_roughness, d));
   build_plan();
   neighbours_.rebuild(p_);
 }
@@ -178,6 +185,7 @@ void Simulation::step() {
   }
 
   ContactWatch cw;
+  contact_.step = steps_;
   pair_kernel_(p_, neighbours_, contact_, cw);
   wall_kernel_(p_, neighbours_, contact_, cw);
   if (plan_.rolling) apply_rolling_friction(p_, inertia_, dt_);

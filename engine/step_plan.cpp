@@ -6,7 +6,7 @@ namespace pneumap {
 
 std::string_view stage_name(Stage s) {
   static constexpr std::array<std::string_view, stage_count> names = {
-      "neighbour_list", "contact", "friction", "cohesion", "contact_onset", "central_dashpot", "walls", "end_walls", "rolling_friction",
+      "neighbour_list", "contact", "friction", "cohesion", "contact_onset", "central_dashpot", "walls", "wall_roughness", "end_walls", "rolling_friction",
       "gravity", "gas", "porosity", "drag", "pressure_gradient_force", "verlet", "velocity_verlet", "periodic_ends"};
   return names[static_cast<int>(s)];
 }
@@ -20,6 +20,7 @@ StepPlan plan_step(const SceneParams& s, const ContactModel& pair, const Contact
   };
   p.pair = terms(surface_of(pair));
   p.wall = terms(surface_of(wall));
+  p.wall.rough_walls = s.wall_roughness > 0;
   p.periodic = periodic;
   p.rolling = p.pair.rolling || p.wall.rolling;
   p.gravity = s.gravity[0] != 0.0 || s.gravity[1] != 0.0;
@@ -35,6 +36,7 @@ StepPlan plan_step(const SceneParams& s, const ContactModel& pair, const Contact
   add(Stage::contact_onset, s.time.contact_onset);
   add(Stage::central_dashpot, s.time.dashpot_velocity == DashpotVelocity::central);
   add(Stage::walls);
+  add(Stage::wall_roughness, p.wall.rough_walls);
   add(Stage::end_walls, !periodic);
   add(Stage::rolling_friction, p.rolling);
   add(Stage::gravity, p.gravity);

@@ -18,7 +18,8 @@ namespace pneumap {
 
 // In step order.
 enum class Stage {
-  neighbour_list, contact, friction, cohesion, contact_onset, central_dashpot, walls, end_walls, rolling_friction, gravity,
+  neighbour_list, contact, friction, cohesion, contact_onset, central_dashpot, walls, wall_roughness, end_walls,
+  rolling_friction, gravity,
   gas, porosity, drag, pressure_gradient_force, verlet, velocity_verlet, periodic_ends,
 };
 inline constexpr int stage_count = static_cast<int>(Stage::periodic_ends) + 1;

@@ -29,6 +29,11 @@ TEST_F(SceneFile, HertzLawIsReadWithItsMaterial) {
   EXPECT_DOUBLE_EQ(s.wall.damping, 0.5);
 }
 
+TEST_F(SceneFile, WallRoughnessIsReadInDegrees) {
+  EXPECT_EQ(load(base).wall_roughness, 0.0);
+  EXPECT_DOUBLE_EQ(load(std::string(base) + "wall:\n  roughness: 2.5\n").wall_roughness, 2.5);
+}
+
 TEST_F(SceneFile, EveryDampingReadingIsAccepted) {
   for (const char* reading : {"ratio", "coefficient", "restitution", "tsuji"}) {
     const SceneParams s = load(std::string(base) + "contact:\n  damping: 0.3\n  damping_is: " + reading + "\n");
@@ -54,6 +59,9 @@ TEST_F(SceneFile, ContactModelKeysAreRefusedWhereTheyWouldBeIgnored) {
       {"contact:\n  model: hertz\n  youngs_modulus: -1\n", "contact.youngs_modulus", 7},
       {"contact:\n  model: hertz\n  reference_speed: 0\n", "contact.reference_speed", 7},
       {"contact:\n  reference_speed: 3\n", "contact.reference_speed", 6},
+      {"wall:\n  roughness: -1\n", "wall.roughness", 6},
+      {"wall:\n  roughness: 20\n", "wall.roughness", 6},
+      {"contact:\n  roughness: 2\n", "contact.roughness", 6},  // the wall's alone
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.yaml);

@@ -90,6 +90,19 @@ TEST(Threads, DemBlockIsTheSameToTheBitOnOneTwoAndThreeThreads) {
   }
 }
 
+// The same with rough pipe walls: the virtual wall's draws are keyed by
+// particle, wall and step, not taken from a shared generator in the
+// candidates' order.
+TEST(Threads, RoughWallsAreTheSameToTheBitOnOneAndTwoThreads) {
+  SceneParams s = dem_block();
+  s.wall_roughness = 4.0;
+  const Outcome one = run(s, 0.02, 1);
+  ASSERT_GT(one.watch.sliding_contact_steps, 1000);
+  const Outcome smooth = run(dem_block(), 0.02, 1);
+  ASSERT_NE(one.watch.wall_impulse[1], smooth.watch.wall_impulse[1]) << "the roughness changed nothing";
+  expect_same_to_the_bit(one, run(s, 0.02, 2));
+}
+
 TEST(Threads, CoupledBedIsTheSameToTheBitOnOneAndTwoThreads) {
   // A bed lifted by the gas: drag, porosity, the gas solve and the
   // contacts all take part.

@@ -18,7 +18,10 @@ PairKernel select_pair_kernel(const ContactModel& law, const ContactTerms& terms
 
 WallKernel select_wall_kernel(const ContactModel& law, const ContactTerms& terms, bool end_walls) {
   return std::visit(
-      [&](const auto& l) { return wall_kernel_of<std::decay_t<decltype(l)>>(bits(terms, end_walls)); }, law);
+      [&](const auto& l) {
+        return wall_kernel_of<std::decay_t<decltype(l)>>(bits(terms, end_walls) | (terms.rough_walls ? 64u : 0u));
+      },
+      law);
 }
 
 }  // namespace pneumap

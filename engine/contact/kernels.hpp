@@ -5,6 +5,8 @@
 // instantiation when the run is built (select_pair_kernel), so a term the
 // scene does not use costs nothing per contact and no call is made per pair.
 
+#include <cstdint>
+
 #include "engine/contact/contact_model.hpp"
 #include "engine/neighbour_list.hpp"
 #include "engine/particles.hpp"
@@ -19,6 +21,12 @@ struct ContactContext {
   double length = 0;  // m, pipe length (periodic image distance)
   double width = 0;   // m, pipe diameter
   int threads = 1;    // OpenMP threads of the pair loop (sim --threads)
+  // Rough pipe walls (ContactTerms::rough_walls; wall_roughness.hpp): the
+  // standard deviation of the virtual wall's inclination (rad), the seed
+  // of its draws and the step being taken (their counter).
+  double wall_roughness = 0;
+  std::uint64_t roughness_seed = 0;
+  long step = 0;
 };
 
 // What the contact stages saw in a step: the stability watch reads it.
@@ -38,6 +46,7 @@ struct ContactTerms {
   bool rolling = false;     // eq. (12)
   bool onset = false;       // eq. (13)
   bool central_dashpot = false;  // time.dashpot_velocity: central (dashpot_velocity.hpp)
+  bool rough_walls = false;      // wall kernels only: wall.roughness > 0 (wall_roughness.hpp)
 };
 
 PairKernel select_pair_kernel(const ContactModel& law, const ContactTerms& terms, bool periodic);

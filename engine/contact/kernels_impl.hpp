@@ -14,6 +14,7 @@
 #include "engine/contact/onset.hpp"
 #include "engine/contact/rolling.hpp"
 #include "engine/contact/tangential.hpp"
+#include "engine/contact/wall_roughness.hpp"
 
 namespace pneumap::contact_loops {
 
@@ -428,10 +429,12 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Onset, b
   if constexpr (Rolling) roll += rolling_resistance(c, f.fn_spring);
 }
 
-template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool EndWalls, bool Onset, bool Central>
+template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool EndWalls, bool Onset, bool Central,
+          bool Rough>
 void wall_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch) {
   const Law& law = *std::get_if<Law>(&ctx.wall);
   const double R = ctx.radius, dt = ctx.dt, D = ctx.width, L = ctx.length;
+  const double sigma = ctx.wall_roughness;
   // A candidate's walls, its forces added to its sums; returns the walls'
   // force on it.
   auto candidate = [&](const std::int32_t i, double& max_overlap, long& sliding) __attribute__((always_inline)) {
@@ -444,8 +447,77 @@ void wall_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
           law, R, dt, gap, nx, ny, vxi, vyi, wi, axl, ayl, p.wall_history[wall][i], p.wall_normal_force[wall][i],
           fx, fy, tq, roll, max_overlap, sliding);
     };
-    touch(0, yi, 0.0, -1.0);     // y = 0
-    touch(1, D - yi, 0.0, 1.0);  // y = D
+    // A pipe wall as Sommerfeld's virtual wall (wall_roughness.hpp): the
+    // element met when the contact began, a plane through where it was met
+    // with normal n' = cos(g) n + sin(g) t, t = (-ny, nx), sets the
+    // contact's overlap and directions until the particle leaves it or
+    // has travelled a diameter along it (then the next element, met where
+    // it stands: the overlap runs on unbroken, only the directions turn).
+    auto touch_pipe_wall = [&](int wall, double gap, double nx, double ny) __attribute__((always_inline)) {
+      if constexpr (Rough) {
+        double& g = p.wall_inclination[wall][i];
+        double& ax = p.wall_anchor_x[wall][i];
+        double& ay = p.wall_anchor_y[wall][i];
+        double& a_overlap = p.wall_anchor_overlap[wall][i];
+        const auto turned = [&](double by, double& tx, double& ty) __attribute__((always_inline)) {
+          const double c = std::cos(by), sn = std::sin(by);
+          tx = c * nx - sn * ny;
+          ty = c * ny + sn * nx;
+        };
+        double overlap = R - gap, dx = 0, mx = nx, my = ny;
+        if (g != kNoWallContact) {
+          dx = xi - ax;
+          if (dx > 0.5 * L) dx -= L;  // across the periodic ends
+          if (dx < -0.5 * L) dx += L;
+        }
+        // An element is left behind after a diameter of travel, a little
+        // more in one step at most; farther means the particle left the
+        // wall's reach while on it (it cannot: NeighbourList's wall reach
+        // covers element_rise), and that element is no more.
+        if (g != kNoWallContact && std::abs(dx) > 3.0 * R) g = kNoWallContact;
+        if (g != kNoWallContact) {
+          turned(g, mx, my);
+          overlap = a_overlap + dx * mx + (yi - ay) * my;
+          if (overlap <= 0.0) {  // left the element: the law's release
+            g = kNoWallContact;
+            touch(wall, R - overlap, mx, my);
+            return;
+          }
+        }
+        if (overlap <= 0.0) {
+          touch(wall, gap, nx, ny);
+          return;
+        }
+        const double vn = vxi * nx + vyi * ny, vt = -vxi * ny + vyi * nx;
+        // Off an element that faced away a particle can leave still inside
+        // the real wall (by its travel times sin(gamma)); moving away from
+        // the wall it meets no new element until it comes back.
+        if (g == kNoWallContact && vn < 0.0) {
+          touch(wall, R, nx, ny);
+          return;
+        }
+        if (g == kNoWallContact || std::abs(dx) > 2.0 * R) {  // the next element, met here
+          const bool fresh = g == kNoWallContact;
+          const double gamma = virtual_wall_inclination(sigma, impact_angle(vn, vt),
+                                                        impact_key(ctx.roughness_seed, p.id[i], wall, ctx.step));
+          g = vt < 0.0 ? -gamma : gamma;  // towards the direction of travel
+          turned(g, mx, my);
+          ax = xi;
+          ay = yi;
+          // A contact going on keeps its overlap. A new one starts with at
+          // most the overlap one step's approach can make: a particle that
+          // comes back to the wall still inside it meets the next element
+          // at its surface, not with a spring already compressed.
+          a_overlap = fresh ? std::min(overlap, std::max(0.0, vxi * mx + vyi * my) * dt) : overlap;
+          overlap = a_overlap;
+        }
+        touch(wall, R - overlap, mx, my);
+        return;
+      }
+      touch(wall, gap, nx, ny);
+    };
+    touch_pipe_wall(0, yi, 0.0, -1.0);     // y = 0
+    touch_pipe_wall(1, D - yi, 0.0, 1.0);  // y = D
     if constexpr (EndWalls) {
       touch(2, xi, -1.0, 0.0);     // x = 0
       touch(3, L - xi, 1.0, 0.0);  // x = L
@@ -488,7 +560,8 @@ void wall_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
 }
 
 // Bits: 1 tangential, 2 cohesion (only with tangential), 4 rolling,
-// 8 periodic (pairs) or end walls (walls), 16 onset, 32 central dashpot.
+// 8 periodic (pairs) or end walls (walls), 16 onset, 32 central dashpot,
+// 64 rough pipe walls (walls only).
 template <class Law, unsigned Bits>
 void pair_entry(Particles& p, NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch) {
   pair_contacts<Law, (Bits & 1u) != 0, (Bits & 3u) == 3u, (Bits & 4u) != 0, (Bits & 8u) != 0, (Bits & 16u) != 0,
@@ -497,7 +570,7 @@ void pair_entry(Particles& p, NeighbourList& nl, const ContactContext& ctx, Cont
 template <class Law, unsigned Bits>
 void wall_entry(Particles& p, NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch) {
   wall_contacts<Law, (Bits & 1u) != 0, (Bits & 3u) == 3u, (Bits & 4u) != 0, (Bits & 8u) != 0, (Bits & 16u) != 0,
-                (Bits & 32u) != 0>(p, nl, ctx, watch);
+                (Bits & 32u) != 0, (Bits & 64u) != 0>(p, nl, ctx, watch);
 }
 template <class Law, unsigned... B>
 constexpr std::array<PairKernel, sizeof...(B)> pair_table(std::integer_sequence<unsigned, B...>) {
@@ -520,7 +593,7 @@ PairKernel pair_kernel_of(unsigned bits) {
 }
 template <class Law>
 WallKernel wall_kernel_of(unsigned bits) {
-  static constexpr auto table = contact_loops::wall_table<Law>(std::make_integer_sequence<unsigned, 64>{});
+  static constexpr auto table = contact_loops::wall_table<Law>(std::make_integer_sequence<unsigned, 128>{});
   return table[bits];
 }
 

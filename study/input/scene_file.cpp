@@ -25,7 +25,7 @@ SceneParams SceneReader::read(const YAML::Node& root) {
   const Section pipe = child(top, "pipe", pipe_keys);
   const Section particles = child(top, "particles", particle_keys);
   const Section contact = child(top, "contact", contact_keys);
-  const Section wall = child(top, "wall", contact_keys);
+  const Section wall = child(top, "wall", wall_keys);
   const Section gas = child(top, "gas", gas_keys);
   const Section time = child(top, "time", time_keys);
   const Section output = child(top, "output", output_keys);

@@ -17,6 +17,11 @@ const KeyList particle_keys = {"count", "loading", "diameter", "density", "init"
 const KeyList contact_keys = {"model", "stiffness", "tangential_stiffness", "youngs_modulus", "poisson_ratio",
                               "damping", "damping_is", "friction", "cohesion", "rolling_friction",
                               "reference_speed"};
+// The wall block: any contact key, for the wall alone, and what only a
+// wall has.
+const KeyList wall_keys = {"model", "stiffness", "tangential_stiffness", "youngs_modulus", "poisson_ratio",
+                           "damping", "damping_is", "friction", "cohesion", "rolling_friction",
+                           "reference_speed", "roughness"};
 // The keys only one normal law reads (the others refuse them).
 const KeyList linear_only_keys = {"stiffness", "tangential_stiffness"};
 const KeyList hertz_only_keys = {"youngs_modulus", "poisson_ratio", "reference_speed"};
@@ -30,7 +35,7 @@ const KeyList output_keys = {"every", "frames", "gas", "vtk"};
 // The blocks of the root and the keys each may hold, for scene_file_keys():
 // the tables above, so a key added to one is listed without more work.
 const std::vector<std::pair<std::string_view, const KeyList*>> block_keys = {
-    {"pipe", &pipe_keys}, {"particles", &particle_keys}, {"contact", &contact_keys}, {"wall", &contact_keys},
+    {"pipe", &pipe_keys}, {"particles", &particle_keys}, {"contact", &contact_keys}, {"wall", &wall_keys},
     {"gas", &gas_keys},   {"time", &time_keys},          {"output", &output_keys}};
 
 std::vector<std::string> scene_file_keys() {
@@ -91,6 +96,14 @@ void SceneReader::read_contact_laws(const Section& contact, const Section& wall,
   // "equal to the normal spring", which for the wall is the wall's stiffness.
   s.wall = s.contact;
   const Autos wall_autos = read_law(wall, s.wall);
+  // Degrees, a spread of inclinations. Below 15: Sommerfeld & Huber's
+  // rough walls measured up to about 6.5, and at 15 the steepest element
+  // drawn (4 sigma, wall_roughness.hpp) is already at 60 degrees.
+  read(wall, "roughness", s.wall_roughness, Range::non_negative);
+  if (clean({wall.key("roughness")}) && !(s.wall_roughness < 15.0))
+    error(wall.node_or_block("roughness"), wall.key("roughness"),
+          fmt::format("roughness is the standard deviation of the wall's inclination in degrees, below 15; got {}",
+                      num(s.wall_roughness)));
   if (wall_autos.tangential_stiffness)
     s.wall.tangential_stiffness = *wall_autos.tangential_stiffness;
   else if (!contact_autos.tangential_stiffness || wall.find("tangential_stiffness"))

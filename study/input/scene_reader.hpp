@@ -18,6 +18,7 @@ extern const KeyList root_keys;
 extern const KeyList pipe_keys;
 extern const KeyList particle_keys;
 extern const KeyList contact_keys;
+extern const KeyList wall_keys;
 // The keys only one normal law reads (the others refuse them).
 extern const KeyList linear_only_keys;
 extern const KeyList hertz_only_keys;

@@ -1,0 +1,32 @@
+# Issue 13, what eta = 0.35 means: the paper's 8 horizontal cases
+# (paper-horizontal.yaml's scene) with the coefficient of restitution of
+# a head-on impact swept, pairs and walls together (wall.damping follows
+# contact.damping). 0.309 is what the default reading (damping ratio
+# 0.35) gives, 0.45 Tsuji's pair reading, 0.9 the upper end measured
+# before the issue (most solids suspended at 30 m/s). Two seeds.
+# restitution-wall-horizontal.yaml varies the wall's alone.
+study: restitution-horizontal
+scene:
+  name: paper-horizontal
+  pipe: {orientation: horizontal, length: 1.0, diameter: 0.04, ends: closed_until_gas}
+  particles: {loading: 0.08, diameter: 2.8e-3, density: 1123, init: block, spacing: 1.2}
+  contact: {stiffness: 5.0e3, damping: 0.309, damping_is: restitution, friction: 0.3}
+  gas: {density: 1.205, viscosity: 1.8e-5, velocity: 10.0, start: 0.5, cell: 4.0e-3}
+  time: {duration: 2.0}
+  output: {every: 0.01}
+sweep:
+  contact.damping: [0.309, 0.45, 0.6, 0.75, 0.9]
+  gas.velocity: [10, 30]
+  particles.loading: [0.08, 0.16, 0.24, 0.32]
+seeds: [1, 2]
+classify:
+  from: 1.0
+expect:
+  - {gas.velocity: 10, particles.loading: 0.08, regime: stratified, source: "Lim & Wang 2004 Fig. 2a"}
+  - {gas.velocity: 10, particles.loading: 0.16, regime: dunes, source: "Lim & Wang 2004 Fig. 2b"}
+  - {gas.velocity: 10, particles.loading: 0.24, regime: slug, source: "Lim & Wang 2004 Fig. 2c"}
+  - {gas.velocity: 10, particles.loading: 0.32, regime: slug, source: "Lim & Wang 2004 Fig. 2d"}
+  - {gas.velocity: 30, particles.loading: 0.08, regime: homogeneous, source: "Lim & Wang 2004 Fig. 2e"}
+  - {gas.velocity: 30, particles.loading: 0.16, regime: homogeneous, source: "Lim & Wang 2004 Fig. 2f"}
+  - {gas.velocity: 30, particles.loading: 0.24, regime: slug, source: "Lim & Wang 2004 text (slug remains dominant up to 30 m/s)"}
+  - {gas.velocity: 30, particles.loading: 0.32, regime: slug, source: "Lim & Wang 2004 text (slug remains dominant up to 30 m/s)"}
