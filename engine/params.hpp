@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/coupling/drag_law.hpp"
+#include "engine/coupling/lift.hpp"
 #include "engine/coupling/porosity_kernel.hpp"
 #include "engine/gas/gas_solver.hpp"
 
@@ -84,6 +85,10 @@ struct GasParams {
   DragLaw drag = DragLaw::di_felice;                     // engine/coupling/drag_law.hpp
   PorosityKernel porosity = PorosityKernel::paper_3x3;  // engine/coupling/porosity_kernel.hpp
   bool pressure_gradient_force = false;
+  // Beyond the paper (engine/coupling/lift.hpp): gas.lift's Magnus and
+  // Saffman-Mei lift, and the fluid torque (gas.fluid_torque; auto: on
+  // with Magnus lift, resolved by the scene reader).
+  LiftModels lift;
   // A fluid step has converged when the scaled mass and momentum residuals
   // are below `tolerance` (engine/gas/gas_solver.hpp); one that has not
   // after max_iterations makes the run unstable. 1e-4: against 1e-6 it kept

@@ -52,13 +52,21 @@ struct Particles {
   // coefficient beta = |f_f|/|u - v|, the pressure-gradient force
   // (engine/coupling/coupling.hpp).
   std::vector<double> gas_ux, gas_uy, gas_porosity, gas_beta, pressure_fx, pressure_fy;
+  // Scenes with lift or the fluid torque only (empty otherwise): the gas
+  // vorticity at the centre (1/s) and the coefficients of
+  // engine/coupling/lift.hpp, all sampled at the last fluid step.
+  std::vector<double> gas_vorticity, lift_magnus, lift_saffman, lift_torque;
   std::vector<std::int32_t> id;
 
   std::size_t size() const { return x.size(); }
 
   void resize(std::size_t n) {
-    for (auto* a : arrays()) a->assign(is_gas_array(a) || is_rough_array(a) ? 0 : n, 0.0);
+    for (auto* a : arrays()) a->assign(is_gas_array(a) || is_rough_array(a) || is_lift_array(a) ? 0 : n, 0.0);
     id.resize(n);
+  }
+  // Allocates the lift arrays (scenes with lift or the fluid torque).
+  void enable_lift() {
+    for (auto* a : {&gas_vorticity, &lift_magnus, &lift_saffman, &lift_torque}) a->assign(size(), 0.0);
   }
   // Allocates the wall elements (scenes with rough walls), none in contact.
   void enable_rough_walls() {
@@ -75,16 +83,20 @@ struct Particles {
 
   // Every per-particle double array, for permuting together (the gas ones
   // are empty in scenes without gas).
-  std::array<std::vector<double>*, 36> arrays() {
+  std::array<std::vector<double>*, 40> arrays() {
     return {&x,  &y,  &vx, &vy, &omega, &fx, &fy, &torque, &rolling_torque, &sx, &sy, &somega, &ax_last, &ay_last,
             &wall_history[0], &wall_history[1], &wall_history[2], &wall_history[3],
             &wall_normal_force[0], &wall_normal_force[1], &wall_normal_force[2], &wall_normal_force[3],
             &wall_inclination[0], &wall_inclination[1], &wall_anchor_x[0], &wall_anchor_x[1],
             &wall_anchor_y[0], &wall_anchor_y[1], &wall_anchor_overlap[0], &wall_anchor_overlap[1],
-            &gas_ux, &gas_uy, &gas_porosity, &gas_beta, &pressure_fx, &pressure_fy};
+            &gas_ux, &gas_uy, &gas_porosity, &gas_beta, &pressure_fx, &pressure_fy,
+            &gas_vorticity, &lift_magnus, &lift_saffman, &lift_torque};
   }
 
  private:
+  bool is_lift_array(const std::vector<double>* a) const {
+    return a == &gas_vorticity || a == &lift_magnus || a == &lift_saffman || a == &lift_torque;
+  }
   bool is_rough_array(const std::vector<double>* a) const {
     for (int w = 0; w < 2; ++w)
       if (a == &wall_inclination[w] || a == &wall_anchor_x[w] || a == &wall_anchor_y[w] ||

@@ -110,8 +110,10 @@ Simulation::Simulation(const SceneParams& scene, const std::vector<ParticleInit>
     cp.pressure_gradient_force = scene.gas.pressure_gradient_force;
     cp.drag = scene.gas.drag;
     cp.porosity = scene.gas.porosity;
+    cp.lift = scene.gas.lift;
     coupling_ = std::make_unique<Coupling>(grid, cp);
     p_.enable_gas();
+    if (scene.gas.lift.any()) p_.enable_lift();
     if (!scene.time.fluid_dt_auto) fluid_substeps_ = std::max(1L, std::lround(scene.time.fluid_dt / dt_));
   }
   configure_ends(periodic_from_ <= 0.0);

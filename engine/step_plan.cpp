@@ -7,7 +7,7 @@ namespace pneumap {
 std::string_view stage_name(Stage s) {
   static constexpr std::array<std::string_view, stage_count> names = {
       "neighbour_list", "contact", "friction", "cohesion", "contact_onset", "central_dashpot", "walls", "wall_roughness", "end_walls", "rolling_friction",
-      "gravity", "gas", "porosity", "drag", "pressure_gradient_force", "verlet", "velocity_verlet", "periodic_ends"};
+      "gravity", "gas", "porosity", "drag", "pressure_gradient_force", "magnus_lift", "saffman_mei_lift", "fluid_torque", "verlet", "velocity_verlet", "periodic_ends"};
   return names[static_cast<int>(s)];
 }
 
@@ -44,6 +44,9 @@ StepPlan plan_step(const SceneParams& s, const ContactModel& pair, const Contact
   add(Stage::porosity, p.gas);
   add(Stage::drag, p.gas);
   add(Stage::pressure_gradient_force, p.pressure_gradient_force);
+  add(Stage::magnus_lift, p.gas && s.gas.lift.magnus);
+  add(Stage::saffman_mei_lift, p.gas && s.gas.lift.saffman_mei);
+  add(Stage::fluid_torque, p.gas && s.gas.lift.fluid_torque);
   add(p.integrator == Integrator::verlet ? Stage::verlet : Stage::velocity_verlet);
   add(Stage::periodic_ends, periodic);
   return p;

@@ -20,7 +20,8 @@ namespace pneumap {
 enum class Stage {
   neighbour_list, contact, friction, cohesion, contact_onset, central_dashpot, walls, wall_roughness, end_walls,
   rolling_friction, gravity,
-  gas, porosity, drag, pressure_gradient_force, verlet, velocity_verlet, periodic_ends,
+  gas, porosity, drag, pressure_gradient_force, magnus_lift, saffman_mei_lift, fluid_torque, verlet, velocity_verlet,
+  periodic_ends,
 };
 inline constexpr int stage_count = static_cast<int>(Stage::periodic_ends) + 1;
 // The names summary.json lists (docs/cli.md).

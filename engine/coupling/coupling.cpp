@@ -48,10 +48,23 @@ void Coupling::sample_gas(Particles& p, const GasSolver& gas, bool periodic) {
         gas.pressure_gradient_at((i + 0.5) * h, (j + 0.5) * h, cell_gradient_x_[grid_.cell(i, j)],
                                  cell_gradient_y_[grid_.cell(i, j)]);
   }
+  const LiftModels& lift = params_.lift;
+  if (lift.any()) corner_vorticity(gas);
+  const double d = 2.0 * params_.radius;
   parallel_blocks(threads_, static_cast<long>(p.size()), [&](long lo, long hi) {
     CellShares shares;  // one a block (a thread's own), refilled for each particle
     for (long k = lo; k < hi; ++k) {
       gas.velocity_at(p.x[k], p.y[k], p.gas_ux[k], p.gas_uy[k]);
+      if (lift.any()) {
+        const double omega_f = vorticity_from_corners(p.x[k], p.y[k]);
+        const double sx = p.gas_ux[k] - p.vx[k], sy = p.gas_uy[k] - p.vy[k];
+        const LiftCoefficients c = lift_coefficients(lift, params_.gas_density, params_.gas_viscosity, d,
+                                                     std::sqrt(sx * sx + sy * sy), omega_f, p.omega[k]);
+        p.gas_vorticity[k] = omega_f;
+        p.lift_magnus[k] = c.magnus;
+        p.lift_saffman[k] = c.saffman;
+        p.lift_torque[k] = c.torque;
+      }
       if (params_.pressure_gradient_force) {
         porosity_cells_(grid_, p.x[k], p.y[k], periodic, shares);
         double gx = 0, gy = 0;
@@ -64,6 +77,42 @@ void Coupling::sample_gas(Particles& p, const GasSolver& gas, bool periodic) {
       }
     }
   });
+}
+
+void Coupling::corner_vorticity(const GasSolver& gas) {
+  const int nx = grid_.nx, ny = grid_.ny, su = nx + 1;
+  const double h = grid_.h;
+  corner_vorticity_.resize(static_cast<std::size_t>(nx + 1) * (ny + 1));
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      // dv/dx between the v faces at x = (i -+ 1/2) h on the row y = j h
+      double dvdx = 0;
+      if (i == 0) dvdx = gas.v[grid_.v_face(0, j)] / (0.5 * h);  // v = 0 on x = 0
+      else if (i < nx) dvdx = (gas.v[grid_.v_face(i, j)] - gas.v[grid_.v_face(i - 1, j)]) / h;
+      // (i == nx: the outlet's zero gradient)
+      // du/dy between the u faces at y = (j -+ 1/2) h on the column x = i h
+      double dudy;
+      if (j == 0) dudy = gas.u[i] / (0.5 * h);  // no slip on y = 0
+      else if (j == ny) dudy = -gas.u[i + su * (ny - 1)] / (0.5 * h);
+      else dudy = (gas.u[i + su * j] - gas.u[i + su * (j - 1)]) / h;
+      corner_vorticity_[i + su * j] = dvdx - dudy;
+    }
+}
+
+double Coupling::vorticity_at(const GasSolver& gas, double x, double y) {
+  corner_vorticity(gas);
+  return vorticity_from_corners(x, y);
+}
+
+double Coupling::vorticity_from_corners(double x, double y) const {
+  const int nx = grid_.nx, ny = grid_.ny, su = nx + 1;
+  const double fx = std::clamp(x / grid_.h, 0.0, static_cast<double>(nx));
+  const double fy = std::clamp(y / grid_.h, 0.0, static_cast<double>(ny));
+  const int i = std::min(static_cast<int>(fx), nx - 1), j = std::min(static_cast<int>(fy), ny - 1);
+  const double a = fx - i, b = fy - j;
+  const double* w = corner_vorticity_.data();
+  return (1 - a) * (1 - b) * w[i + su * j] + a * (1 - b) * w[i + 1 + su * j] + (1 - a) * b * w[i + su * (j + 1)] +
+         a * b * w[i + 1 + su * (j + 1)];
 }
 
 void Coupling::prepare_drag(Particles& p, const GasSolver& gas) {
@@ -87,7 +136,7 @@ void Coupling::prepare_drag(Particles& p, const GasSolver& gas) {
 
 void Coupling::apply_drag(Particles& p) {
   const long n = static_cast<long>(p.size());
-  const bool pressure = params_.pressure_gradient_force;
+  const bool pressure = params_.pressure_gradient_force, lift = params_.lift.any();
   parallel_blocks(threads_, n, [&](long lo, long hi) {
     for (long k = lo; k < hi; ++k) {
       const double fx = p.gas_beta[k] * (p.gas_ux[k] - p.vx[k]);  // eq. (7) with the sampled beta
@@ -99,6 +148,15 @@ void Coupling::apply_drag(Particles& p) {
       for (long k = lo; k < hi; ++k) {
         p.fx[k] += p.pressure_fx[k];
         p.fy[k] += p.pressure_fy[k];
+      }
+    }
+    if (lift) {
+      for (long k = lo; k < hi; ++k) {
+        double fx, fy, torque;
+        lift_of(p, k, fx, fy, torque);
+        p.fx[k] += fx;
+        p.fy[k] += fy;
+        p.torque[k] += torque;
       }
     }
   });
@@ -122,6 +180,16 @@ void Coupling::feed_gas(const Particles& p, GasSolver& gas) const {
     gas.drag_y[c] += p.gas_beta[k] * (p.gas_uy[k] - p.vy[k]) * inv_volume;
     gas.drag_coefficient[c] += p.gas_beta[k] * inv_volume;
   }
+  // The lift forces' reaction, explicit (the fluid torque's is left out:
+  // the gas carries no angular momentum of its own here).
+  if (params_.lift.magnus || params_.lift.saffman_mei)
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const int c = cell_of(p.x[k], p.y[k]);
+      double fx, fy, torque;
+      lift_of(p, static_cast<long>(k), fx, fy, torque);
+      gas.drag_x[c] += fx * inv_volume;
+      gas.drag_y[c] += fy * inv_volume;
+    }
   gas.porosity = porosity_;
 }
 

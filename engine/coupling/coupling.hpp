@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "engine/coupling/drag_law.hpp"
+#include "engine/coupling/lift.hpp"
 #include "engine/coupling/porosity_kernel.hpp"
 #include "engine/gas/gas_solver.hpp"
 #include "engine/particles.hpp"
@@ -46,6 +47,7 @@ struct CouplingParams {
   bool pressure_gradient_force = false;
   DragLaw drag = DragLaw::di_felice;
   PorosityKernel porosity = PorosityKernel::paper_3x3;
+  LiftModels lift;  // engine/coupling/lift.hpp; none: no such work at all
 };
 
 class Coupling {
@@ -62,11 +64,12 @@ class Coupling {
   // Eq. (18) into gas.drag_x / drag_y / drag_coefficient, and the porosity
   // into gas.porosity.
   void feed_gas(const Particles& p, GasSolver& gas) const;
-  // After the gas step: the new gas velocity at each particle (beta kept)
-  // and the pressure-gradient force.
+  // After the gas step: the new gas velocity at each particle (beta kept),
+  // the pressure-gradient force, and with lift the gas vorticity and the
+  // lift coefficients.
   void sample_gas(Particles& p, const GasSolver& gas, bool periodic);
-  // The drag stage of a DEM step: adds beta (u - v) (and -V_p grad P) to
-  // the particle forces.
+  // The drag stage of a DEM step: adds beta (u - v) (and -V_p grad P, the
+  // lift forces and the fluid torque) to the particle forces.
   void apply_drag(Particles& p);
 
   // The per-particle loops (prepare_drag, sample_gas, apply_drag) on n
@@ -78,6 +81,10 @@ class Coupling {
   std::string_view porosity_kernel_name() const { return pneumap::porosity_kernel_name(params_.porosity); }
   const std::vector<double>& solid_volume() const { return solid_volume_; }
   const std::vector<double>& porosity() const { return porosity_; }
+  // The gas vorticity du_y/dx - du_x/dy (1/s) at a point: bilinear between
+  // the cell corners, where the staggered faces give it by differences
+  // (no slip at the walls, v = 0 at the inlet, zero gradient at the outlet).
+  double vorticity_at(const GasSolver& gas, double x, double y);
 
  private:
   GasGrid grid_;
@@ -86,6 +93,14 @@ class Coupling {
   DragCoefficient drag_beta_;       // chosen once from params_.drag
   PorosityStencil porosity_cells_;  // chosen once from params_.porosity
   std::vector<double> cell_gradient_x_, cell_gradient_y_;  // Pa/m, at cell centres
+  std::vector<double> corner_vorticity_;                  // 1/s, (nx + 1) x (ny + 1)
+  void corner_vorticity(const GasSolver& gas);
+  double vorticity_from_corners(double x, double y) const;
+  // The lift forces and fluid torque of particle k at its present slip and spin.
+  void lift_of(const Particles& p, long k, double& fx, double& fy, double& torque) const {
+    lift_forces({p.lift_magnus[k], p.lift_saffman[k], p.lift_torque[k]}, p.gas_ux[k] - p.vx[k],
+                p.gas_uy[k] - p.vy[k], p.gas_vorticity[k], p.omega[k], fx, fy, torque);
+  }
   int threads_ = 1;
 };
 

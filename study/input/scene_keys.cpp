@@ -25,7 +25,7 @@ const KeyList wall_keys = {"model", "stiffness", "tangential_stiffness", "youngs
 // The keys only one normal law reads (the others refuse them).
 const KeyList linear_only_keys = {"stiffness", "tangential_stiffness"};
 const KeyList hertz_only_keys = {"youngs_modulus", "poisson_ratio", "reference_speed"};
-const KeyList gas_keys = {"density", "viscosity", "velocity", "start", "cell", "drag", "porosity",
+const KeyList gas_keys = {"density", "viscosity", "velocity", "start", "cell", "drag", "porosity", "lift", "fluid_torque",
                           "pressure_gradient_force", "tolerance", "max_iterations", "algorithm"};
 const KeyList time_keys = {"duration",   "dt",         "steps_per_collision", "run_above_critical_dt",
                             "fluid_dt",   "fluid_cfl",  "integrator",          "contact_onset",
@@ -184,6 +184,33 @@ void SceneReader::read_gas(const Section& gas, SceneParams& s) {
   read(gas, "tolerance", g.tolerance, Range::positive);
   read_count(gas, "max_iterations", g.max_iterations);
   read_choice(gas, "algorithm", gas_algorithm_names, g.algorithm);
+  read_lift(gas, g.lift);
+}
+
+// gas.lift: a list of lift forces, each named once; gas.fluid_torque:
+// auto (on with magnus: a spin that drives lift must also be slowed by
+// the gas), true or false.
+void SceneReader::read_lift(const Section& gas, LiftModels& lift) {
+  if (const YAML::Node* n = gas.find("lift")) {
+    if (!n->IsSequence()) {
+      error(*n, gas.key("lift"), fmt::format("expected a list of lift forces ([magnus, saffman_mei] or []), got {}",
+                                             describe(*n)));
+    } else {
+      for (const YAML::Node& item : *n) {
+        const std::string name = item.IsScalar() ? item.Scalar() : std::string();
+        bool* model = name == "magnus" ? &lift.magnus : name == "saffman_mei" ? &lift.saffman_mei : nullptr;
+        if (!model)
+          error(item, gas.key("lift"), fmt::format("expected magnus or saffman_mei, got {}", describe(item)));
+        else if (*model)
+          error(item, gas.key("lift"), fmt::format("{} is listed twice", name));
+        else
+          *model = true;
+      }
+    }
+  }
+  lift.fluid_torque = lift.magnus;
+  if (const YAML::Node* n = gas.find("fluid_torque"); n && !(n->IsScalar() && n->Scalar() == "auto"))
+    read(gas, "fluid_torque", lift.fluid_torque);
 }
 
 // Returns the dt the scene gives, nullopt for auto (resolved later).

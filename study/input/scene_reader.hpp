@@ -45,6 +45,7 @@ class SceneReader : public YamlReader {
   void resolve_reference_speed(SceneParams& s);
   void read_gravity(const Section& root, SceneParams& s);
   void read_gas(const Section& gas, SceneParams& s);
+  void read_lift(const Section& gas, LiftModels& lift);
   std::optional<double> read_time(const Section& time, SceneParams& s);
   void read_output(const Section& output, SceneParams& s);
 

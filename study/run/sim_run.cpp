@@ -69,10 +69,16 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
   j.begin_object("models");
   j.field("contact", std::string(name_of(normal_model_names, normal_model_of(sim.contact().pair))));
   j.field("wall", std::string(name_of(normal_model_names, normal_model_of(sim.contact().wall))));
+  j.field("wall_roughness", s.wall_roughness);  // deg, 0: smooth
   if (const Coupling* c = sim.coupling()) {
     j.field("drag", std::string(c->drag_law_name()));
     j.field("porosity", std::string(c->porosity_kernel_name()));
     j.field("gas_algorithm", std::string(name_of(gas_algorithm_names, s.gas.algorithm)));
+    j.begin_array("lift");
+    if (s.gas.lift.magnus) j.value(std::string("magnus"));
+    if (s.gas.lift.saffman_mei) j.value(std::string("saffman_mei"));
+    j.end_array();
+    j.field("fluid_torque", s.gas.lift.fluid_torque);
   }
   j.end_object();
   j.field("integrator", std::string(name_of(integrator_names, s.time.integrator)));
