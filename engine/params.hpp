@@ -11,6 +11,7 @@
 
 #include "engine/coupling/drag_law.hpp"
 #include "engine/coupling/lift.hpp"
+#include "engine/coupling/porosity_3d.hpp"
 #include "engine/coupling/porosity_kernel.hpp"
 #include "engine/gas/gas_solver.hpp"
 
@@ -84,6 +85,7 @@ struct GasParams {
   double cell = 4.0e-3;      // m
   DragLaw drag = DragLaw::di_felice;                     // engine/coupling/drag_law.hpp
   PorosityKernel porosity = PorosityKernel::paper_3x3;  // engine/coupling/porosity_kernel.hpp
+  Porosity3d porosity_3d = Porosity3d::slab;            // engine/coupling/porosity_3d.hpp
   bool pressure_gradient_force = false;
   // Beyond the paper (engine/coupling/lift.hpp): gas.lift's Magnus and
   // Saffman-Mei lift, and the fluid torque (gas.fluid_torque; auto: on

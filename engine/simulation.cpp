@@ -111,6 +111,7 @@ Simulation::Simulation(const SceneParams& scene, const std::vector<ParticleInit>
     cp.drag = scene.gas.drag;
     cp.porosity = scene.gas.porosity;
     cp.lift = scene.gas.lift;
+    cp.porosity_3d = scene.gas.porosity_3d;
     coupling_ = std::make_unique<Coupling>(grid, cp);
     p_.enable_gas();
     if (scene.gas.lift.any()) p_.enable_lift();

@@ -77,6 +77,45 @@ TEST(Porosity, CellsHoldAllTheSolidVolumeOnce) {
   EXPECT_NEAR(from_porosity, total, 1e-9 * total);
 }
 
+// Hoomans et al.'s conversion maps the close-packed plane to fcc, and
+// leaves an empty cell empty.
+TEST(Porosity, HoomansMapsTheHexagonalPlaneToFcc) {
+  const double hex_slab = 1 - std::numbers::pi / (2 * std::sqrt(3.0)) * 2.0 / 3.0;  // 0.3954
+  EXPECT_NEAR(hoomans_porosity(hex_slab), 1 - std::numbers::pi / (3 * std::sqrt(2.0)), 1e-12);  // 0.2595
+  EXPECT_EQ(hoomans_porosity(1.0), 1.0);
+  // the two readings meet where 1.5^1.5 c (1 - e)^0.5 = 1: e = 1 - 1/(3.375 c^2)
+  const double c = 2 / std::sqrt(std::numbers::pi * std::sqrt(3.0));
+  const double meet = 1 - 1 / (3.375 * c * c);
+  EXPECT_NEAR(hoomans_porosity(meet), meet, 1e-12);
+}
+
+// With gas.porosity_3d: hoomans every cell the gas sees is the conversion
+// of the slab's porosity, the dense ones down to its own floor.
+TEST(Porosity, TheGasSeesHoomansPorosityWhenAsked) {
+  CouplingFixture f;
+  Coupling slab(f.grid, f.params);
+  CouplingParams hp = f.params;
+  hp.porosity_3d = Porosity3d::hoomans;
+  Coupling hoomans(f.grid, hp);
+  std::vector<std::pair<double, double>> xy;
+  for (int k = 0; k < 300; ++k) xy.push_back({0.02 + std::fmod(k * 0.0037, 0.03), R + std::fmod(k * 0.0071, 0.04 - d)});
+  xy.insert(xy.end(), 40, {0.09, 0.02});  // one cell past any packing
+  const Particles p = particles_at(xy);
+  slab.update_porosity(p, false);
+  hoomans.update_porosity(p, false);
+  int dense = 0, dilute = 0;
+  for (std::size_t k = 0; k < slab.porosity().size(); ++k) {
+    const double e = slab.porosity()[k];
+    const double expected = e <= porosity_floor ? porosity_floor_of(Porosity3d::hoomans)
+                                                : std::max(hoomans_porosity(e), porosity_floor_of(Porosity3d::hoomans));
+    EXPECT_NEAR(hoomans.porosity()[k], expected, 1e-12) << "cell " << k;
+    dense += e < 0.6;
+    dilute += e > 0.6 && e < 1;
+  }
+  EXPECT_GT(dense, 0);
+  EXPECT_GT(dilute, 0);
+}
+
 TEST(Porosity, DenseCellsStopAtTheFloor) {
   CouplingFixture f;
   Coupling c(f.grid, f.params);

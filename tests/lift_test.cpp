@@ -200,6 +200,12 @@ TEST_F(SceneFile, LiftKeysAreReadAndFluidTorqueFollowsMagnus) {
   EXPECT_TRUE(t.gas.lift.fluid_torque && !t.gas.lift.magnus);
 }
 
+TEST_F(SceneFile, Porosity3dIsReadAndChecked) {
+  EXPECT_EQ(load(std::string(base) + "gas:\n  velocity: 10\n").gas.porosity_3d, Porosity3d::slab);
+  EXPECT_EQ(load(std::string(base) + "gas:\n  porosity_3d: hoomans\n").gas.porosity_3d, Porosity3d::hoomans);
+  EXPECT_EQ(error_on(std::string(base) + "gas:\n  porosity_3d: cubic\n", "gas.porosity_3d").line, 6);
+}
+
 TEST_F(SceneFile, BadLiftKeysAreRefusedWithTheirLine) {
   for (const char* yaml : {"gas:\n  lift: magnus\n", "gas:\n  lift: [magnus, lift]\n", "gas:\n  lift: [magnus, magnus]\n",
                            "gas:\n  fluid_torque: sometimes\n"}) {

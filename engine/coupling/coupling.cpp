@@ -30,6 +30,12 @@ void Coupling::compute_porosity(const Particles& p, bool periodic, std::vector<d
     for (int n = 0; n < shares.count; ++n) solid_volume[shares.cell[n]] += per_weight * shares.weight[n];
   }
   const double cell_volume = grid_.cell_volume();
+  if (params_.porosity_3d == Porosity3d::hoomans) {
+    const double floor = porosity_floor_of(Porosity3d::hoomans);
+    for (std::size_t c = 0; c < porosity.size(); ++c)
+      porosity[c] = std::clamp(hoomans_porosity(1.0 - solid_volume[c] / cell_volume), floor, 1.0);
+    return;
+  }
   for (std::size_t c = 0; c < porosity.size(); ++c)
     porosity[c] = std::clamp(1.0 - solid_volume[c] / cell_volume, porosity_floor, 1.0);
 }

@@ -27,17 +27,19 @@
 
 #include "engine/coupling/drag_law.hpp"
 #include "engine/coupling/lift.hpp"
+#include "engine/coupling/porosity_3d.hpp"
 #include "engine/coupling/porosity_kernel.hpp"
 #include "engine/gas/gas_solver.hpp"
 #include "engine/particles.hpp"
 
 namespace pneumap {
 
-// Lower bound on porosity. A close-packed plane of spheres in the
-// pseudo-3D volume has eps = 1 - 0.9069 * 2/3 = 0.40; the floor sits below
-// that and only keeps eps^-chi finite when a cell's count fluctuates past
-// any real packing (overlaps, a kernel truncated at a wall).
-inline constexpr double porosity_floor = 0.35;
+// Lower bound on the slab's porosity (porosity_3d.hpp). A close-packed
+// plane of spheres in the pseudo-3D volume has eps = 1 - 0.9069 * 2/3 =
+// 0.40; the floor sits below that and only keeps eps^-chi finite when a
+// cell's count fluctuates past any real packing (overlaps, a kernel
+// truncated at a wall).
+inline constexpr double porosity_floor = porosity_floor_of(Porosity3d::slab);
 
 struct CouplingParams {
   double gas_density = 0;    // kg/m^3
@@ -48,6 +50,7 @@ struct CouplingParams {
   DragLaw drag = DragLaw::di_felice;
   PorosityKernel porosity = PorosityKernel::paper_3x3;
   LiftModels lift;  // engine/coupling/lift.hpp; none: no such work at all
+  Porosity3d porosity_3d = Porosity3d::slab;
 };
 
 class Coupling {

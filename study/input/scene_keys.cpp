@@ -25,7 +25,7 @@ const KeyList wall_keys = {"model", "stiffness", "tangential_stiffness", "youngs
 // The keys only one normal law reads (the others refuse them).
 const KeyList linear_only_keys = {"stiffness", "tangential_stiffness"};
 const KeyList hertz_only_keys = {"youngs_modulus", "poisson_ratio", "reference_speed"};
-const KeyList gas_keys = {"density", "viscosity", "velocity", "start", "cell", "drag", "porosity", "lift", "fluid_torque",
+const KeyList gas_keys = {"density", "viscosity", "velocity", "start", "cell", "drag", "porosity", "porosity_3d", "lift", "fluid_torque",
                           "pressure_gradient_force", "tolerance", "max_iterations", "algorithm"};
 const KeyList time_keys = {"duration",   "dt",         "steps_per_collision", "run_above_critical_dt",
                             "fluid_dt",   "fluid_cfl",  "integrator",          "contact_onset",
@@ -180,6 +180,7 @@ void SceneReader::read_gas(const Section& gas, SceneParams& s) {
   read(gas, "cell", g.cell, Range::positive);
   read_choice(gas, "drag", drag_law_names, g.drag);
   read_choice(gas, "porosity", porosity_kernel_names, g.porosity);
+  read_choice(gas, "porosity_3d", porosity_3d_names, g.porosity_3d);
   read(gas, "pressure_gradient_force", g.pressure_gradient_force);
   read(gas, "tolerance", g.tolerance, Range::positive);
   read_count(gas, "max_iterations", g.max_iterations);

@@ -73,6 +73,7 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
   if (const Coupling* c = sim.coupling()) {
     j.field("drag", std::string(c->drag_law_name()));
     j.field("porosity", std::string(c->porosity_kernel_name()));
+    j.field("porosity_3d", std::string(name_of(porosity_3d_names, s.gas.porosity_3d)));
     j.field("gas_algorithm", std::string(name_of(gas_algorithm_names, s.gas.algorithm)));
     j.begin_array("lift");
     if (s.gas.lift.magnus) j.value(std::string("magnus"));
