@@ -11,6 +11,7 @@
 #include "reports/gnuplot.hpp"
 #include "reports/phase_diagram.hpp"
 #include "reports/report_data.hpp"
+#include "reports/sensitivity.hpp"
 #include "reports/snapshots.hpp"
 #include "reports/stability_map.hpp"
 #include "reports/time_series.hpp"
@@ -125,6 +126,8 @@ ReportSummary write_report(const ReportOptions& opt) {
     };
     for (bool horizontal : {true, false})
       if (auto f = phase_diagram(study, horizontal, dir)) draw(*f, main_figures);
+    for (bool horizontal : {true, false})
+      if (auto f = sensitivity_panels(db, study, horizontal, dir)) draw(*f, main_figures);
     if (auto f = stability_map(study, dir)) draw(*f, main_figures);
     if (auto f = error_vs_runtime(db, study, rec.spec, dir, peers)) draw(*f, main_figures);
     for (bool horizontal : {true, false})

@@ -11,6 +11,7 @@
 #include "cli_support.hpp"
 #include "db/database.hpp"
 #include "regime_frames.hpp"
+#include "reports/sensitivity.hpp"
 
 namespace {
 
@@ -212,6 +213,64 @@ TEST(Report, WithoutGnuplotNamesThePackage) {
   const std::string err = read_text(dir / "err.txt");
   EXPECT_TRUE(contains(err, "gnuplot-nox")) << err;
   EXPECT_FALSE(fs::exists(dir / "rep/index.html"));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Report, VariantIsTheCaseKeyLessTheMapsAxes) {
+  EXPECT_EQ(pneumap::variant_of("contact.damping=0.6;gas.velocity=30;particles.loading=0.16;seed=2"),
+            "contact.damping=0.6");
+  EXPECT_EQ(pneumap::variant_of("pipe.orientation=vertical;gas.velocity=14;particles.loading=0.08"), "");
+  EXPECT_EQ(pneumap::variant_of("wall.roughness=2.5;gas.lift=magnus;gas.velocity=10"),
+            "wall.roughness=2.5;gas.lift=magnus");
+}
+
+// A sensitivity study: two restitutions x two cases x two seeds. The
+// report draws a panel per variant and tabulates each case's labels and
+// the shares' change from the first variant.
+TEST(Report, SensitivityPanelsAndTheirTable) {
+  TempDir dir;
+  const std::string db_path = (dir / "sens.sqlite").string();
+  {
+    Database db(db_path, Database::Mode::read_write);
+    const auto study = db.ensure_study("sens", "study: sens\n");
+    std::vector<pneumap::RunRow> rows;
+    for (const char* e : {"0.3", "0.9"})
+      for (double a : {0.08, 0.16})
+        for (int seed : {1, 2})
+          rows.push_back({fmt::format("contact.damping={};gas.velocity=30;particles.loading={};seed={}", e, a, seed),
+                          "horizontal", 30.0, a, 500, 2e-6, seed, scene_text(true)});
+    db.add_pending_runs(study, rows);
+    db.set_expected(study, {{rows[0].case_key, "homogeneous", "paper"}});
+    while (const auto c = db.claim_next(study)) {
+      const bool high = contains(c->case_key, "damping=0.9");
+      const bool second = contains(c->case_key, "seed=2");
+      pneumap::RunResult result;
+      result.status = "done";
+      result.wall_seconds = 1;
+      result.labels.push_back({"concentration", "1", high ? "homogeneous" : "dunes", 0.9});
+      result.metrics = {{"suspended_share", (high ? 0.9 : 0.3) + (second ? 0.02 : 0.0)},
+                        {"heap_share", high ? 0.05 : 0.6},
+                        {"spanning_share", 0.0}};
+      db.finish(c->id, result);
+    }
+  }
+  const Result r = dir.run("report --db " + shell_quote(db_path) + " --out rep");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const fs::path out = dir / "rep";
+  expect_png(out / "sens" / "sensitivity-horizontal.png");
+  expect_svg(out / "sens" / "sensitivity-horizontal.svg");
+  const std::string gp = read_text(out / "sens" / "sensitivity-horizontal.gp");
+  EXPECT_TRUE(contains(gp, "multiplot layout 1,2"));
+  EXPECT_TRUE(contains(gp, "contact.damping=0.3") && contains(gp, "contact.damping=0.9"));
+  const std::string index = read_text(out / "index.html");
+  // the 0.9 rows: both seeds homogeneous, suspended 0.91 against 0.31:
+  // +0.600 with a spread of 0.0141 in each (SE of the difference 0.01414)
+  EXPECT_TRUE(contains(index, "homogeneous, homogeneous")) << index;
+  EXPECT_TRUE(contains(index, "+0.600 (+42.4 SE)")) << index;
+  EXPECT_TRUE(contains(index, "-0.550")) << "the heap share's change";
 }
 
 }  // namespace
