@@ -124,6 +124,30 @@ FrameStatistics frame_statistics(const Frame& frame, const PipeGeometry& pipe) {
     if (bins > 0) s.layer_thickness = tops / bins / d;
   }
 
+  // The band along the lower wall, and how the rest stands above it.
+  if (pipe.horizontal && D > d) {
+    const double band = thresholds::wall_band_diameters * d, free = D - d;
+    int in_band = 0, next_band = 0, above = 0;
+    double above_height = 0;
+    std::vector<char> bin_has(na, 0);
+    for (const ParticleRecord& p : frame.particles) {
+      const double lift = p.y - 0.5 * d;  // above where it would rest on the wall
+      if (lift <= band) {
+        ++in_band;
+        bin_has[std::clamp(static_cast<int>(p.x / L * na), 0, na - 1)] = 1;
+      } else if (free > band) {
+        next_band += lift <= 2 * band;
+        ++above;
+        above_height += (lift - band) / (free - band);
+      }
+    }
+    s.wall_band_share = static_cast<double>(in_band) / n;
+    s.wall_band_uniform_share = std::min(1.0, band / free);
+    s.wall_band_cover = static_cast<double>(std::count(bin_has.begin(), bin_has.end(), 1)) / na;
+    s.wall_band_step = static_cast<double>(in_band) / std::max(next_band, 1);
+    s.above_band_centroid = above > 0 ? above_height / above : std::numeric_limits<double>::quiet_NaN();
+  }
+
   // Suspension.
   int suspended = 0;
   double suspended_height = 0;

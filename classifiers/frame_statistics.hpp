@@ -39,6 +39,16 @@ struct FrameStatistics {
   double layer_cover = 0;     // layer particles touching the wall x d / pipe length
   double layer_thickness = 0; // mean top of the layer over the bins it is in, / d
 
+  // Horizontal pipes, from the transverse concentration alone, whether the
+  // particles touch or not: the band within thresholds::wall_band_diameters
+  // of the lower wall (centres at most that far above where they would
+  // rest on it).
+  double wall_band_share = 0;          // in the band
+  double wall_band_uniform_share = 0;  // what a uniform suspension puts there: band / free height
+  double wall_band_cover = 0;          // axial bins (one D long) holding band particles / all bins
+  double wall_band_step = 0;           // band count / that of the next band as deep above it (an empty one counted as 1)
+  double above_band_centroid = 0;      // mean free height above the band of the others, 0..1; NaN when none
+
   // Suspension: neither in a dense region nor in the bed.
   double suspended_share = 0;
   double suspension_centroid = 0;  // as centroid_height, of the suspended particles; NaN when none

@@ -54,6 +54,22 @@ Decision decide_horizontal(const FrameStatistics& s, double persistence) {
                                       "suspension centroid at {:.2f} of the height",
                                       pct(s.layer_share), s.layer_thickness, pct(s.layer_cover),
                                       std::isnan(s.suspension_centroid) ? 0.0 : s.suspension_centroid)};
+  // The same layer read from the transverse concentration: saltating
+  // particles near the wall, touching or not.
+  const bool thins_above_band = std::isnan(s.above_band_centroid) ||
+                                (1 - s.wall_band_share) * s.particles < th::min_region_particles ||
+                                s.above_band_centroid < th::layer_max_suspension_centroid;
+  if (s.wall_band_share >= th::layer_min_share &&
+      s.wall_band_share >= th::wall_band_min_excess * s.wall_band_uniform_share &&
+      s.wall_band_cover >= th::layer_min_cover && s.wall_band_step >= th::wall_band_min_step &&
+      s.wall_band_share > s.heap_share && thins_above_band)
+    return {"stratified", fmt::format("{} of the solids within {:.0f} d of the lower wall ({:.1f} times a uniform "
+                                      "suspension's share there, {:.1f} times the band above) along {} of it, the "
+                                      "rest's centroid at {:.2f} of the height above",
+                                      pct(s.wall_band_share), th::wall_band_diameters,
+                                      s.wall_band_share / s.wall_band_uniform_share, s.wall_band_step,
+                                      pct(s.wall_band_cover),
+                                      std::isnan(s.above_band_centroid) ? 0.0 : s.above_band_centroid)};
   if (spread_suspension(s))
     return {"homogeneous", fmt::format("{} in suspension, axial variation {:.2f} beyond random",
                                        pct(s.suspended_share), s.axial_cv_excess)};
@@ -145,6 +161,11 @@ Classification RegimeClassifier::result() const {
   PNEUMAP_MEAN(layer_thickness);
   PNEUMAP_MEAN(suspended_share);
   PNEUMAP_MEAN(suspension_centroid);
+  PNEUMAP_MEAN(wall_band_share);
+  PNEUMAP_MEAN(wall_band_uniform_share);
+  PNEUMAP_MEAN(wall_band_cover);
+  PNEUMAP_MEAN(wall_band_step);
+  PNEUMAP_MEAN(above_band_centroid);
 #undef PNEUMAP_MEAN
   const double mean_regions = mean_of(frames_, [](const FrameStatistics& f) { return double(f.regions); });
   const double mean_heaps = mean_of(frames_, [](const FrameStatistics& f) { return double(f.heaps); });
@@ -189,7 +210,12 @@ Classification RegimeClassifier::result() const {
                                                    {"bed_share", m.bed_share},
                                                    {"layer_share", m.layer_share},
                                                    {"layer_cover", m.layer_cover},
-                                                   {"layer_thickness_over_d", m.layer_thickness}};
+                                                   {"layer_thickness_over_d", m.layer_thickness},
+                                                   {"wall_band_share", m.wall_band_share},
+                                                   {"wall_band_uniform_share", m.wall_band_uniform_share},
+                                                   {"wall_band_cover", m.wall_band_cover},
+                                                   {"wall_band_step", m.wall_band_step},
+                                                   {"above_band_centroid", m.above_band_centroid}};
     c.statistics.insert(c.statistics.end(), std::begin(wall), std::end(wall));
   }
 

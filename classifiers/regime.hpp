@@ -25,7 +25,7 @@
 namespace pneumap {
 
 inline constexpr const char* classifier_name = "concentration";
-inline constexpr const char* classifier_version = "1";
+inline constexpr const char* classifier_version = "2";  // 2: stratified also from the transverse profile (a saltating layer)
 
 struct Decision {
   std::string regime;

@@ -76,6 +76,28 @@ inline constexpr double layer_min_cover = 0.5;
 // middle of the free height (0.5 for a uniform suspension).
 inline constexpr double layer_max_suspension_centroid = 0.5;
 
+// A stratified layer need not touch: saltating particles within about two
+// diameters of the lower wall are the paper's "thin layer ... along the
+// lower wall" whether or not they are in contact. The band is that deep
+// (centres up to 2 d above where they would rest on the wall) ...
+inline constexpr double wall_band_diameters = 2.0;
+
+// ... and holds a layer when it carries at least twice what a uniform
+// suspension puts there (band / free height, 15 % in the paper's pipe): a
+// concentration gradient towards the wall, not scatter. With
+// layer_min_share, layer_min_cover (its particles in half the pipe's
+// axial bins) and the rest thinning upwards above it
+// (layer_max_suspension_centroid), it is stratified.
+inline constexpr double wall_band_min_excess = 2.0;
+
+// ... and is a layer, a step in the transverse profile, not the smooth
+// thinning of a suspension under gravity: the band holds at least twice
+// what the next band as deep above it holds. A suspension whose
+// concentration falls as exp(-y / H) changes by exp(2 d / H) between the
+// two, under 2 unless it e-folds within 2 d / ln 2 = 2.9 d (0.2 D here),
+// when it is a layer in all but name.
+inline constexpr double wall_band_min_step = 2.0;
+
 // Homogeneous (horizontal) and dispersed (vertical) flow: nearly all the
 // solids in suspension ...
 inline constexpr double suspension_min_share = 0.8;

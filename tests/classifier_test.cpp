@@ -58,6 +58,31 @@ TEST(RegimeLabels, ThinLayerUnderThinningSuspensionIsStratified) {
   expect_label(pipe, "stratified", [&](unsigned s) { return test::stratified_layer(pipe, s); });
 }
 
+// The paper's stratified flow read from the transverse profile: a
+// saltating layer whose particles touch neither each other nor the wall
+// (so the contact-chain layer holds none of them) is stratified, not
+// homogeneous.
+TEST(RegimeLabels, SaltatingLayerUnderThinningSuspensionIsStratified) {
+  const PipeGeometry pipe = paper_pipe(true);
+  const FrameStatistics s = frame_statistics(test::saltating_layer(pipe, 3, 1)[0], pipe);
+  // A few suspended particles land on the wall; the layer itself is not
+  // in the contact-chain bed, which alone would not call it a layer.
+  EXPECT_LT(s.layer_share, thresholds::layer_min_share) << "the generator's layer must not touch";
+  EXPECT_GT(s.suspended_share, 0.8) << "by contacts alone it is all suspension";
+  expect_label(pipe, "stratified", [&](unsigned s) { return test::saltating_layer(pipe, s); });
+}
+
+// The paper's homogeneous flow at 30 m/s still feels gravity ("minimal
+// non-homogeneity"): a suspension thinning smoothly upwards holds twice a
+// uniform share near the wall, but no step, and is not a layer.
+TEST(RegimeLabels, SuspensionThinningSmoothlyIsHomogeneous) {
+  const PipeGeometry pipe = paper_pipe(true);
+  const FrameStatistics s = frame_statistics(test::thinning_suspension(pipe, 5, 1)[0], pipe);
+  EXPECT_GT(s.wall_band_share, thresholds::wall_band_min_excess * s.wall_band_uniform_share)
+      << "the generator must put a gradient's share near the wall";
+  expect_label(pipe, "homogeneous", [&](unsigned s) { return test::thinning_suspension(pipe, s); });
+}
+
 TEST(RegimeLabels, SeparateHeapsUnderSuspensionAreDunes) {
   const PipeGeometry pipe = paper_pipe(true);
   expect_label(pipe, "dunes", [&](unsigned s) { return test::dunes(pipe, s); });

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "classifiers/regime.hpp"
 #include "cli_support.hpp"
 #include "db/database.hpp"
 #include "regime_frames.hpp"
@@ -146,7 +147,7 @@ TEST(ClassifyCli, StudyRunStoresLabelsMetricsAndSeries) {
   ASSERT_EQ(labels.rows.size(), 2u);
   for (const auto& row : labels.rows) {
     EXPECT_EQ(*row[1], "concentration");
-    EXPECT_EQ(*row[2], "1");
+    EXPECT_EQ(*row[2], pneumap::classifier_version);
     const std::string folder = (dir / "results/labelled" / *row[0]).string();
     const Result again = dir.run("classify " + shell_quote(folder + "/frames.csv") + " --scene " +
                                  shell_quote(folder + "/scene.yaml") + " --from 0.03");

@@ -188,6 +188,50 @@ inline std::vector<Frame> stratified_layer(const PipeGeometry& pipe, unsigned se
   return b.frames(count, 0.01);
 }
 
+// Homogeneous with gravity's gradient: a suspension of 300-1200 particles
+// thinning upwards smoothly, exp(-h / scale) with scale 0.3-0.45 of the
+// height (between the two 2 d bands by the wall a factor of 1.4-1.65), at
+// 10-25 m/s: 30-40 % of it within 2 d of the lower wall, but no step there.
+inline std::vector<Frame> thinning_suspension(const PipeGeometry& pipe, unsigned seed, int count = 6) {
+  FrameBuilder b(pipe, seed);
+  const double scale = b.uniform(0.3, 0.45);
+  const auto thinning = [&](double h) { return std::exp(-h / scale); };
+  b.suspension(std::min(b.integer(300, 1200), test::dilute_limit(pipe, thinning)), thinning, b.uniform(10, 25));
+  return b.frames(count, 0.01);
+}
+
+// Stratified without contacts: 200-500 saltating particles within two
+// diameters of the lower wall, none touching another or the wall (centres
+// at least 1.15 d apart and 0.15-2 d above where they would rest), along
+// the whole pipe, under a suspension of 0.2-0.6 times their count thinning
+// upwards exponentially (scale 0.15-0.3 of the height). Held in their
+// band over the frames (they hop along it, not out of it).
+inline std::vector<Frame> saltating_layer(const PipeGeometry& pipe, unsigned seed, int count = 6) {
+  FrameBuilder b(pipe, seed);
+  const double d = b.d();
+  const int want = b.integer(200, 500);
+  const double v = b.uniform(2, 8);
+  std::vector<std::pair<double, double>> placed;
+  for (int tries = 0; static_cast<int>(placed.size()) < want && tries < 200 * want; ++tries) {
+    const double x = b.uniform(0, pipe.length), y = 0.5 * d + d * b.uniform(0.15, 2.0);
+    bool apart = true;
+    for (const auto& [px, py] : placed) {
+      double dx = std::abs(px - x);
+      dx = std::min(dx, pipe.length - dx);
+      if (dx * dx + (py - y) * (py - y) < 1.15 * 1.15 * d * d) {
+        apart = false;
+        break;
+      }
+    }
+    if (apart && b.place(x, y, v * b.uniform(0.8, 1.2), true)) placed.push_back({x, y});
+  }
+  const double scale = b.uniform(0.15, 0.3);
+  const auto thinning = [&](double h) { return std::exp(-h / scale); };
+  b.suspension(std::min(static_cast<int>(b.size() * b.uniform(0.2, 0.6)), test::dilute_limit(pipe, thinning)),
+               thinning, b.uniform(5, 15));
+  return b.frames(count, 0.01);
+}
+
 // Dunes: 2-3 separate heaps on the lower wall, each 3-5 D long and
 // 0.4-0.7 D high (triangular or rounded), covering at most 60 % of the
 // pipe, under a dilute suspension of 0.7-1.5 times the heaps' count, uniform
