@@ -11,6 +11,7 @@
 
 #include "engine/coupling/coupling.hpp"
 #include "engine/coupling/lift.hpp"
+#include "gas_grids.hpp"
 #include "scene_file_fixture.hpp"
 #include "test_scenes.hpp"
 
@@ -19,14 +20,7 @@ namespace {
 
 constexpr double rho = 1.205, mu = 1.8e-5, d = 2.8e-3;
 
-GasGrid small_pipe() {
-  GasGrid g;
-  g.nx = 20;
-  g.ny = 10;
-  g.h = 4e-3;
-  g.thickness = d;
-  return g;
-}
+GasGrid small_pipe() { return paper_pipe_grid(20); }  // 80 mm of the paper's pipe
 
 // One particle at (x, y) with velocity (vx, vy) and spin omega in the gas
 // as set by `fill`; returns the force and torque the drag stage adds with
