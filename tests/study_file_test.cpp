@@ -255,5 +255,43 @@ TEST(ShippedStudies, LoadWithThePapersExpectations) {
   EXPECT_EQ(rows, static_cast<int>(horizontal.expect.size() + vertical.expect.size()));
 }
 
+// The sensitivity studies (issue 13) and the full maps load; each varies
+// its choice over the paper's cases with two seeds, and the choice reaches
+// the scenes it makes.
+TEST(ShippedStudies, SensitivityStudiesAndMapsVaryWhatTheySay) {
+  const std::string dir = PNEUMAP_SOURCE_DIR "/studies/";
+  struct Expect {
+    const char* file;
+    std::size_t cases;
+  };
+  for (const Expect& e : {Expect{"sensitivity/restitution-horizontal.yaml", 80},
+                          Expect{"sensitivity/restitution-vertical.yaml", 80},
+                          Expect{"sensitivity/roughness-horizontal.yaml", 48},
+                          Expect{"sensitivity/lift-horizontal.yaml", 64},
+                          Expect{"sensitivity/porosity-horizontal.yaml", 64}, Expect{"map-horizontal.yaml", 40},
+                          Expect{"map-vertical.yaml", 48}}) {
+    SCOPED_TRACE(e.file);
+    const Study s = load_study(dir + e.file);
+    EXPECT_EQ(s.cases.size(), e.cases);
+    EXPECT_FALSE(s.expect.empty());
+  }
+  const Study rough = load_study(dir + "sensitivity/roughness-horizontal.yaml");
+  std::set<double> roughness;
+  for (const auto& c : rough.cases) roughness.insert(c.scene.wall_roughness);
+  EXPECT_EQ(roughness, (std::set<double>{0.0, 2.5, 5.0}));
+  const Study lift = load_study(dir + "sensitivity/lift-horizontal.yaml");
+  int magnus = 0, saffman = 0, torque = 0;
+  for (const auto& c : lift.cases) {
+    magnus += c.scene.gas.lift.magnus;
+    saffman += c.scene.gas.lift.saffman_mei;
+    torque += c.scene.gas.lift.fluid_torque;
+  }
+  EXPECT_EQ(magnus, 32);
+  EXPECT_EQ(saffman, 32);
+  EXPECT_EQ(torque, 32);  // auto: with magnus
+  const Study restitution = load_study(dir + "sensitivity/restitution-horizontal.yaml");
+  for (const auto& c : restitution.cases) EXPECT_EQ(c.scene.wall.damping, c.scene.contact.damping) << c.key;
+}
+
 }  // namespace
 }  // namespace pneumap

@@ -1,0 +1,33 @@
+# Issue 13, the full horizontal map: 10 to 30 m/s every 5 m/s x loadings
+# 0.08-0.32, two seeds (40 cases), the paper's scene and Table 1 as the
+# defaults read it. The options the sensitivity studies settle are to be
+# named here, each with its reason, once they are settled
+# (studies/sensitivity/README.md); until then the paper as written.
+study: map-horizontal
+scene:
+  name: paper-horizontal
+  pipe: {orientation: horizontal, length: 1.0, diameter: 0.04, ends: closed_until_gas}
+  particles: {loading: 0.08, diameter: 2.8e-3, density: 1123, init: block, spacing: 1.2}
+  contact: {stiffness: 5.0e3, damping: 0.35, friction: 0.3}
+  gas: {density: 1.205, viscosity: 1.8e-5, velocity: 10.0, start: 0.5, cell: 4.0e-3}
+  # The engine's accuracy defaults (docs/scene.md): dt: auto at 50 steps
+  # per collision, fluid_dt: auto at a CFL of 0.25, which rides the start-up
+  # jet (up to ~200 m/s through the settled heap at 30 m/s) with short gas
+  # steps and lengthens them once the flow settles.
+  time: {duration: 2.0}
+  output: {every: 0.01}
+sweep:
+  gas.velocity: [10, 15, 20, 25, 30]
+  particles.loading: [0.08, 0.16, 0.24, 0.32]
+seeds: [1, 2]
+classify:
+  from: 1.0
+expect:
+  - {gas.velocity: 10, particles.loading: 0.08, regime: stratified, source: "Lim & Wang 2004 Fig. 2a"}
+  - {gas.velocity: 10, particles.loading: 0.16, regime: dunes, source: "Lim & Wang 2004 Fig. 2b"}
+  - {gas.velocity: 10, particles.loading: 0.24, regime: slug, source: "Lim & Wang 2004 Fig. 2c"}
+  - {gas.velocity: 10, particles.loading: 0.32, regime: slug, source: "Lim & Wang 2004 Fig. 2d"}
+  - {gas.velocity: 30, particles.loading: 0.08, regime: homogeneous, source: "Lim & Wang 2004 Fig. 2e"}
+  - {gas.velocity: 30, particles.loading: 0.16, regime: homogeneous, source: "Lim & Wang 2004 Fig. 2f"}
+  - {gas.velocity: 30, particles.loading: 0.24, regime: slug, source: "Lim & Wang 2004 text (slug remains dominant up to 30 m/s)"}
+  - {gas.velocity: 30, particles.loading: 0.32, regime: slug, source: "Lim & Wang 2004 text (slug remains dominant up to 30 m/s)"}
