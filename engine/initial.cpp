@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <string>
 #include <unordered_map>
@@ -108,11 +109,12 @@ class PlacementGrid {
   std::vector<std::vector<int>> cells_;
 };
 
-// Random sequential addition inside the pipe.
-std::vector<ParticleInit> place_random(const SceneParams& s) {
+// Random sequential addition inside the pipe, over x in [0, length)
+// (the whole pipe unless poured_length says less).
+std::vector<ParticleInit> place_random(const SceneParams& s, double length) {
   const double d = s.particles.diameter, r = 0.5 * d;
-  const bool periodic = periodic_at_start(s);
-  const double x_lo = periodic ? 0.0 : r, x_hi = periodic ? s.pipe.length : s.pipe.length - r;
+  const bool periodic = periodic_at_start(s) && length >= s.pipe.length;
+  const double x_lo = periodic ? 0.0 : r, x_hi = periodic ? length : length - r;
   const double y_lo = r, y_hi = s.pipe.diameter - r;
   std::mt19937_64 rng(s.particles.seed);
   std::uniform_real_distribution<double> ux(x_lo, x_hi), uy(y_lo, y_hi);
@@ -143,10 +145,17 @@ std::vector<ParticleInit> place_random(const SceneParams& s) {
 
 }  // namespace
 
+double poured_length(const SceneParams& s) {
+  const double d = s.particles.diameter;
+  const double area = s.particles.count * std::numbers::pi / 4 * d * d;
+  return std::min(s.pipe.length, area / (poured_area_fraction * s.pipe.diameter));
+}
+
 std::vector<ParticleInit> place_particles(const SceneParams& s) {
   switch (s.particles.init) {
     case InitKind::block: return place_block(s);
-    case InitKind::random: return place_random(s);
+    case InitKind::random: return place_random(s, s.pipe.length);
+    case InitKind::poured: return place_random(s, poured_length(s));
     case InitKind::list:
     case InitKind::file: return s.particles.list;
   }

@@ -24,7 +24,10 @@ inline constexpr NameTable<DashpotVelocity, 2> dashpot_velocity_names = {
     {{"central", DashpotVelocity::central}, {"drift", DashpotVelocity::drift}}};
 inline constexpr NameTable<GasAlgorithm, 2> gas_algorithm_names = {
     {{"piso", GasAlgorithm::piso}, {"simple", GasAlgorithm::simple}}};
-inline constexpr NameTable<InitKind, 4> init_names = {
-    {{"block", InitKind::block}, {"random", InitKind::random}, {"list", InitKind::list}, {"file", InitKind::file}}};
+inline constexpr NameTable<InitKind, 5> init_names = {{{"block", InitKind::block},
+                                                      {"random", InitKind::random},
+                                                      {"poured", InitKind::poured},
+                                                      {"list", InitKind::list},
+                                                      {"file", InitKind::file}}};
 
 }  // namespace pneumap

@@ -27,7 +27,7 @@ enum class NormalModel { linear, hertz };
 enum class Integrator { verlet, velocity_verlet };
 // The velocity a contact's normal dashpot sees (engine/contact/dashpot_velocity.hpp).
 enum class DashpotVelocity { central, drift };
-enum class InitKind { block, random, list, file };
+enum class InitKind { block, random, poured, list, file };
 
 // One contact law (eqs. 3-6 and 12): particle-particle or particle-wall.
 // The fields a model does not use keep their defaults (the scene reader
@@ -82,6 +82,9 @@ struct GasParams {
   double viscosity = 1.8e-5; // Pa s
   double velocity = 10.0;    // m/s, uniform inlet
   double start = 0.5;        // s
+  // s: the inlet velocity rises linearly from 0 to `velocity` over this
+  // long after `start`; 0: a step (the paper's: the gas is switched on).
+  double ramp = 0;
   double cell = 4.0e-3;      // m
   DragLaw drag = DragLaw::di_felice;                     // engine/coupling/drag_law.hpp
   PorosityKernel porosity = PorosityKernel::paper_3x3;  // engine/coupling/porosity_kernel.hpp

@@ -173,6 +173,7 @@ void Simulation::step() {
   clear_forces();
   if (gas_ && !gas_on_ && time() >= scene_.gas.start - 0.5 * dt_) {
     gas_on_ = true;
+    if (scene_.gas.ramp > 0) gas_->set_inlet_fraction(0.0);
     gas_->start_uniform();
     steps_since_fluid_ = fluid_substeps_;
     build_plan();
@@ -221,6 +222,9 @@ void Simulation::fluid_step() {
   coupling_->feed_gas(p_, *gas_);
   if (scene_.time.fluid_dt_auto) fluid_substeps_ = adaptive_fluid_substeps();
   const double fluid_dt = static_cast<double>(fluid_substeps_) * dt_;
+  // gas.ramp: the inlet of this step, at its end (implicit Euler).
+  if (scene_.gas.ramp > 0)
+    gas_->set_inlet_fraction(std::min(1.0, (time() + fluid_dt - scene_.gas.start) / scene_.gas.ramp));
   const GasStepReport r = gas_->step(fluid_dt);
   gas_speed_before_ = gas_speed_;
   gas_speed_ = r.max_cfl * scene_.gas.cell / fluid_dt;

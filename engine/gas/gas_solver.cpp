@@ -196,7 +196,7 @@ GasSolver::GasSolver(GasSolver&&) noexcept = default;
 GasSolver& GasSolver::operator=(GasSolver&&) noexcept = default;
 
 void GasSolver::start_uniform() {
-  const double U = settings_.boundary == GasBoundary::pipe ? settings_.inlet_velocity : 0.0;
+  const double U = settings_.boundary == GasBoundary::pipe ? inlet_velocity_now() : 0.0;
   std::fill(u.begin(), u.end(), U);
   std::fill(v.begin(), v.end(), 0.0);
   std::fill(p.begin(), p.end(), 0.0);
@@ -343,7 +343,7 @@ void GasSolver::prepare_momentum(double dt) {
       if (i == 0 || (!pipe && i == nx)) {  // inlet u = U, or a cavity wall
         fixed_u.aP[f] = 1;
         fixed_u.aE[f] = fixed_u.aW[f] = fixed_u.aN[f] = fixed_u.aS[f] = 0;
-        fixed_u.b[f] = pipe ? settings_.inlet_velocity : 0.0;
+        fixed_u.b[f] = pipe ? inlet_velocity_now() : 0.0;
         w.arm_u[f] = 0;
         continue;
       }

@@ -163,6 +163,13 @@ class GasSolver {
   // state at gas.start.
   void start_uniform();
 
+  // The inlet blows at this fraction of settings().inlet_velocity from the
+  // next step on (gas.ramp; 1 unless set). The residuals stay scaled by
+  // the full inlet's flow, so a ramp's slow start is converged to the
+  // same absolute residuals as the flow it ramps to.
+  void set_inlet_fraction(double f) { inlet_fraction_ = f; }
+  double inlet_velocity_now() const { return inlet_fraction_ * settings_.inlet_velocity; }
+
   // With n > 1, the u and v momentum equations are assembled and swept on
   // two threads at once, and the pressure solve runs its two chains on two
   // (sim --threads). The same arithmetic in the same order: the fields are
@@ -226,6 +233,7 @@ class GasSolver {
   bool have_porosity_old_ = false;
   double last_dt_ = 0;
   double last_mass_imbalance_ = 0;
+  double inlet_fraction_ = 1.0;  // set_inlet_fraction
   std::unique_ptr<Work> work_;
 
   bool extrapolates() const;

@@ -25,7 +25,7 @@ const KeyList wall_keys = {"model", "stiffness", "tangential_stiffness", "youngs
 // The keys only one normal law reads (the others refuse them).
 const KeyList linear_only_keys = {"stiffness", "tangential_stiffness"};
 const KeyList hertz_only_keys = {"youngs_modulus", "poisson_ratio", "reference_speed"};
-const KeyList gas_keys = {"density", "viscosity", "velocity", "start", "cell", "drag", "porosity", "porosity_3d", "lift", "fluid_torque",
+const KeyList gas_keys = {"density", "viscosity", "velocity", "start", "ramp", "cell", "drag", "porosity", "porosity_3d", "lift", "fluid_torque",
                           "pressure_gradient_force", "tolerance", "max_iterations", "algorithm"};
 const KeyList time_keys = {"duration",   "dt",         "steps_per_collision", "run_above_critical_dt",
                             "fluid_dt",   "fluid_cfl",  "integrator",          "contact_onset",
@@ -177,6 +177,7 @@ void SceneReader::read_gas(const Section& gas, SceneParams& s) {
   // make the outlet an inlet, which the boundary conditions do not model.
   read(gas, "velocity", g.velocity, Range::non_negative);
   read(gas, "start", g.start, Range::non_negative);
+  read(gas, "ramp", g.ramp, Range::non_negative);
   read(gas, "cell", g.cell, Range::positive);
   read_choice(gas, "drag", drag_law_names, g.drag);
   read_choice(gas, "porosity", porosity_kernel_names, g.porosity);

@@ -157,7 +157,7 @@ void SceneReader::resolve_count(const Section& particles, SceneParams& s) {
 
 void SceneReader::check_initial_placement(const Section& particles, SceneParams& s) {
   if (!clean({"pipe", "particles.diameter", "particles.init"})) return;
-  if (s.particles.init == InitKind::block || s.particles.init == InitKind::random) {
+  if (s.particles.init == InitKind::block || s.particles.init == InitKind::random || s.particles.init == InitKind::poured) {
     if (!clean({"particles"})) return;
     try {
       (void)place_particles(s);
