@@ -9,6 +9,7 @@
 #include "reports/error_vs_runtime.hpp"
 #include "reports/figure.hpp"
 #include "reports/gnuplot.hpp"
+#include "reports/label_over_time.hpp"
 #include "reports/phase_diagram.hpp"
 #include "reports/report_data.hpp"
 #include "reports/sensitivity.hpp"
@@ -128,6 +129,8 @@ ReportSummary write_report(const ReportOptions& opt) {
       if (auto f = phase_diagram(study, horizontal, dir)) draw(*f, main_figures);
     for (bool horizontal : {true, false})
       if (auto f = sensitivity_panels(db, study, horizontal, dir)) draw(*f, main_figures);
+    for (bool horizontal : {true, false})
+      if (auto f = label_over_time(study, rec.spec, fs::path(opt.db_path).parent_path().string(), horizontal, dir)) draw(*f, main_figures);
     if (auto f = stability_map(study, dir)) draw(*f, main_figures);
     if (auto f = error_vs_runtime(db, study, rec.spec, dir, peers)) draw(*f, main_figures);
     for (bool horizontal : {true, false})

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fmt/format.h>
+#include <optional>
 #include <stdexcept>
 
 #include "study/output/frames_file.hpp"
@@ -22,13 +23,19 @@ PipeGeometry pipe_geometry(const SceneParams& s) {
 
 double default_classify_from(const SceneParams& s) { return s.gas.enabled ? s.gas.start : 0.0; }
 
-Classification classify_frames_file(const std::string& frames_path, const PipeGeometry& pipe, double from) {
+namespace {
+
+// Feeds `take` every frame of `frames_path` at t >= from, its particles
+// checked against the pipe; throws as classify_frames_file says. `take`
+// returns nothing; the frames' span comes back for the messages.
+template <class Take>
+void read_frames(const std::string& frames_path, const PipeGeometry& pipe, double from, Take take) {
   FramesCsvReader reader(frames_path);
-  RegimeClassifier classifier(pipe);
   std::vector<InputError> errors;
   FrameRows rows;
   Frame frame;
   double first_t = NAN, last_t = NAN;
+  int taken = 0;
   while (reader.next(rows)) {
     if (std::isnan(first_t)) first_t = rows.t;
     last_t = rows.t;
@@ -43,16 +50,46 @@ Classification classify_frames_file(const std::string& frames_path, const PipeGe
       }
       frame.particles.push_back(p);
     }
-    if (errors.empty()) classifier.add(frame);
+    if (errors.empty()) {
+      take(frame);
+      ++taken;
+    }
   }
   errors.insert(errors.begin(), reader.errors().begin(), reader.errors().end());
-  if (errors.empty() && classifier.frames() == 0) {
+  if (errors.empty() && taken == 0) {
     const std::string span = std::isnan(first_t) ? std::string("it has none")
                                                  : fmt::format("its frames run from t = {:g} to {:g} s", first_t, last_t);
     errors.push_back({frames_path, 0, "--from", fmt::format("no frame at t >= {:g} s to classify ({})", from, span)});
   }
   if (!errors.empty()) throw SceneInputError(std::move(errors));
+}
+
+}  // namespace
+
+Classification classify_frames_file(const std::string& frames_path, const PipeGeometry& pipe, double from) {
+  RegimeClassifier classifier(pipe);
+  read_frames(frames_path, pipe, from, [&](const Frame& f) { classifier.add(f); });
   return classifier.result();
+}
+
+std::vector<Classification> labels_over_time(const std::string& frames_path, const PipeGeometry& pipe, double from,
+                                             double width) {
+  if (!(width > 0)) throw std::invalid_argument("labels_over_time: the window must be longer than 0 s");
+  std::vector<Classification> windows;
+  std::optional<RegimeClassifier> current;
+  long window = -1;
+  read_frames(frames_path, pipe, from, [&](const Frame& f) {
+    // A frame on a window's edge (to rounding) opens the next window.
+    const long k = static_cast<long>(std::floor((f.t - from) / width + 1e-6));
+    if (k != window) {
+      if (current) windows.push_back(current->result());
+      current.emplace(pipe);
+      window = k;
+    }
+    current->add(f);
+  });
+  if (current) windows.push_back(current->result());
+  return windows;
 }
 
 std::string classification_text(const Classification& c) {

@@ -4,6 +4,7 @@
 // classification as text or JSON.
 
 #include <string>
+#include <vector>
 
 #include "classifiers/regime.hpp"
 #include "engine/params.hpp"
@@ -22,6 +23,13 @@ double default_classify_from(const SceneParams& s);
 // SceneInputError for a bad file, a particle outside the pipe (file and
 // line), or a window with no frame in it (key --from).
 Classification classify_frames_file(const std::string& frames_path, const PipeGeometry& pipe, double from);
+
+// The label over time: the frames at t >= from cut into consecutive
+// windows of `width` seconds (the first opening at `from`), each labelled
+// alone as classify_frames_file labels its one window (window_start and
+// window_end are its first and last frame). Throws as that does.
+std::vector<Classification> labels_over_time(const std::string& frames_path, const PipeGeometry& pipe, double from,
+                                             double width);
 
 // "name: value" lines, the reason, and the regime alone on the last line.
 std::string classification_text(const Classification& c);
