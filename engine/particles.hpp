@@ -45,8 +45,10 @@ struct Particles {
   // particle is in contact with at y = 0 and y = D
   // (engine/contact/wall_roughness.hpp): its inclination (rad, a turn of
   // the wall's normal towards +x; kNoWallContact when none), and where it
-  // was met: the centre (m) and the overlap there (m).
-  std::vector<double> wall_inclination[2], wall_anchor_x[2], wall_anchor_y[2], wall_anchor_overlap[2];
+  // was met: the centre (m), the overlap there (m), and the direction of
+  // travel along the wall's tangent (+1 or -1) the element lies ahead in.
+  std::vector<double> wall_inclination[2], wall_anchor_x[2], wall_anchor_y[2], wall_anchor_overlap[2],
+      wall_anchor_travel[2];
   // Scenes with gas only (empty otherwise): what the coupling sampled at
   // the last fluid step: gas velocity at the centre, porosity, the drag
   // coefficient beta = |f_f|/|u - v|, the pressure-gradient force
@@ -72,7 +74,8 @@ struct Particles {
   void enable_rough_walls() {
     for (int w = 0; w < 2; ++w) {
       wall_inclination[w].assign(size(), kNoWallContact);
-      for (auto* a : {&wall_anchor_x[w], &wall_anchor_y[w], &wall_anchor_overlap[w]}) a->assign(size(), 0.0);
+      for (auto* a : {&wall_anchor_x[w], &wall_anchor_y[w], &wall_anchor_overlap[w], &wall_anchor_travel[w]})
+        a->assign(size(), 0.0);
     }
   }
   // Allocates the gas arrays (scenes with gas).
@@ -83,13 +86,13 @@ struct Particles {
 
   // Every per-particle double array, for permuting together (the gas ones
   // are empty in scenes without gas).
-  std::array<std::vector<double>*, 40> arrays() {
+  std::array<std::vector<double>*, 42> arrays() {
     return {&x,  &y,  &vx, &vy, &omega, &fx, &fy, &torque, &rolling_torque, &sx, &sy, &somega, &ax_last, &ay_last,
             &wall_history[0], &wall_history[1], &wall_history[2], &wall_history[3],
             &wall_normal_force[0], &wall_normal_force[1], &wall_normal_force[2], &wall_normal_force[3],
             &wall_inclination[0], &wall_inclination[1], &wall_anchor_x[0], &wall_anchor_x[1],
             &wall_anchor_y[0], &wall_anchor_y[1], &wall_anchor_overlap[0], &wall_anchor_overlap[1],
-            &gas_ux, &gas_uy, &gas_porosity, &gas_beta, &pressure_fx, &pressure_fy,
+            &wall_anchor_travel[0], &wall_anchor_travel[1], &gas_ux, &gas_uy, &gas_porosity, &gas_beta, &pressure_fx, &pressure_fy,
             &gas_vorticity, &lift_magnus, &lift_saffman, &lift_torque};
   }
 
@@ -100,7 +103,7 @@ struct Particles {
   bool is_rough_array(const std::vector<double>* a) const {
     for (int w = 0; w < 2; ++w)
       if (a == &wall_inclination[w] || a == &wall_anchor_x[w] || a == &wall_anchor_y[w] ||
-          a == &wall_anchor_overlap[w])
+          a == &wall_anchor_overlap[w] || a == &wall_anchor_travel[w])
         return true;
     return false;
   }

@@ -268,7 +268,10 @@ TEST(ShippedStudies, SensitivityStudiesAndMapsVaryWhatTheySay) {
                           Expect{"sensitivity/restitution-vertical.yaml", 80},
                           Expect{"sensitivity/roughness-horizontal.yaml", 48},
                           Expect{"sensitivity/lift-horizontal.yaml", 64},
-                          Expect{"sensitivity/porosity-horizontal.yaml", 64}, Expect{"map-horizontal.yaml", 40},
+                          Expect{"sensitivity/porosity-horizontal.yaml", 64},
+                          Expect{"sensitivity/wall-horizontal.yaml", 64},
+                          Expect{"sensitivity/start-horizontal.yaml", 48},
+                          Expect{"sensitivity/gas-ramp-horizontal.yaml", 48}, Expect{"map-horizontal.yaml", 40},
                           Expect{"map-vertical.yaml", 48}}) {
     SCOPED_TRACE(e.file);
     const Study s = load_study(dir + e.file);
@@ -291,6 +294,20 @@ TEST(ShippedStudies, SensitivityStudiesAndMapsVaryWhatTheySay) {
   EXPECT_EQ(torque, 32);  // auto: with magnus
   const Study restitution = load_study(dir + "sensitivity/restitution-horizontal.yaml");
   for (const auto& c : restitution.cases) EXPECT_EQ(c.scene.wall.damping, c.scene.contact.damping) << c.key;
+  // The wall apart: the pairs stay at 0.309 while the wall's restitution and roughness cross.
+  const Study wall = load_study(dir + "sensitivity/wall-horizontal.yaml");
+  std::set<std::pair<double, double>> walls;
+  for (const auto& c : wall.cases) {
+    EXPECT_EQ(c.scene.contact.damping, 0.309) << c.key;
+    walls.insert({c.scene.wall.damping, c.scene.wall_roughness});
+  }
+  EXPECT_EQ(walls.size(), 4u);
+  std::set<InitKind> inits;
+  for (const auto& c : load_study(dir + "sensitivity/start-horizontal.yaml").cases) inits.insert(c.scene.particles.init);
+  EXPECT_EQ(inits, (std::set<InitKind>{InitKind::block, InitKind::poured, InitKind::random}));
+  std::set<double> ramps;
+  for (const auto& c : load_study(dir + "sensitivity/gas-ramp-horizontal.yaml").cases) ramps.insert(c.scene.gas.ramp);
+  EXPECT_EQ(ramps, (std::set<double>{0.0, 0.1, 0.3}));
 }
 
 }  // namespace

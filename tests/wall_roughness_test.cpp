@@ -221,6 +221,49 @@ TEST(RoughWall, GrazingImpactsLeaveSteeperThanOffASmoothWall) {
   EXPECT_GT(lowest, 0.9 * R);
 }
 
+// Particles pressed onto a rough wall (2000 m/s^2, frictionless) roll
+// and slide over its elements, up and back down, for 0.2 s: the elements
+// form a profile about the wall, so no centre comes nearer the wall than
+// one element's steepest rise (element_rise: 2R tan(4 sigma), 0.36 d at 5
+// degrees) below R, the spring's static overlap aside. Anchoring each
+// element where the particle stood without the return to the wall, or
+// keeping an element behind the point it was met at, let them sink
+// through the wall (centres below y = 0 within 0.04 s).
+TEST(RoughWall, ParticlesPressedOnItStayWithinOneElementOfTheWall) {
+  SceneParams s = bare_scene();
+  s.pipe.orientation = Orientation::horizontal;
+  s.pipe.ends = Ends::periodic;
+  s.pipe.length = 0.4;
+  s.gravity[0] = 0;
+  s.gravity[1] = -2000;
+  s.contact.friction = 0.0;
+  s.contact.damping = 0.35;
+  s.wall = s.contact;
+  s.wall_roughness = 5.0;
+  const double R = radius(s);
+  std::vector<ParticleInit> ps;
+  for (int k = 0; k < 10; ++k) ps.push_back({0.02 + 0.04 * k, R - 1e-5, k % 2 ? 1.0 : -1.0, 0, 0});
+  set_particles(s, ps);
+  Simulation sim(s, s.particles.list);
+  const double static_overlap = particle_mass(s.particles) * 2000 / s.contact.stiffness;
+  double lowest = 1.0, travelled = 0;
+  std::vector<double> x0(ps.size());
+  for (std::size_t k = 0; k < ps.size(); ++k) x0[k] = ps[k].x;
+  for (int n = 0; n < 200; ++n) {
+    ASSERT_TRUE(sim.advance_to(1e-3 * (n + 1))) << sim.watch().reason;
+    const Particles& p = sim.particles();
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      lowest = std::min(lowest, p.y[k]);
+      travelled = std::max(travelled, std::abs(p.x[k] - x0[k]));
+    }
+  }
+  const double floor = R - element_rise(5.0 * kDeg, 2 * R) - 3 * static_overlap;
+  std::printf("pressed: lowest centre %.3f R (floor %.3f R), farthest travel %.1f d\n", lowest / R, floor / R,
+              travelled / (2 * R));
+  EXPECT_GT(lowest, floor);
+  EXPECT_GT(travelled, 4 * R);  // past one element at least: the next ones were met
+}
+
 TEST(RoughWall, TheStageIsNamedOnlyWhenTheWallIsRough) {
   SceneParams s = bare_scene();
   set_particles(s, {{0.1, 0.02, 0, 0, 0}});

@@ -459,6 +459,7 @@ void wall_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
         double& ax = p.wall_anchor_x[wall][i];
         double& ay = p.wall_anchor_y[wall][i];
         double& a_overlap = p.wall_anchor_overlap[wall][i];
+        double& travel = p.wall_anchor_travel[wall][i];
         const auto turned = [&](double by, double& tx, double& ty) __attribute__((always_inline)) {
           const double c = std::cos(by), sn = std::sin(by);
           tx = c * nx - sn * ny;
@@ -496,19 +497,30 @@ void wall_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
           touch(wall, R, nx, ny);
           return;
         }
-        if (g == kNoWallContact || std::abs(dx) > 2.0 * R) {  // the next element, met here
+        // An element lies ahead of where it was met: a particle that turns
+        // back behind that point (up an element and down again) is off it,
+        // and meets the next one there.
+        const double along = dx * -ny + (yi - ay) * nx;  // travel along the tangent t = (-ny, nx)
+        if (g == kNoWallContact || std::abs(dx) > 2.0 * R || along * travel < 0.0) {  // the next element, met here
           const bool fresh = g == kNoWallContact;
-          const double gamma = virtual_wall_inclination(sigma, impact_angle(vn, vt),
+          // An impact sees the shadowed draw; a contact going on follows
+          // the wall's profile, up and down alike (lasting_contact_angle).
+          const double gamma = virtual_wall_inclination(sigma, fresh ? impact_angle(vn, vt) : lasting_contact_angle,
                                                         impact_key(ctx.roughness_seed, p.id[i], wall, ctx.step));
-          g = vt < 0.0 ? -gamma : gamma;  // towards the direction of travel
-          turned(g, mx, my);
-          ax = xi;
-          ay = yi;
           // A contact going on keeps its overlap. A new one starts with at
           // most the overlap one step's approach can make: a particle that
           // comes back to the wall still inside it meets the next element
           // at its surface, not with a spring already compressed.
-          a_overlap = fresh ? std::min(overlap, std::max(0.0, vxi * mx + vyi * my) * dt) : overlap;
+          a_overlap = fresh ? std::min(overlap, std::max(0.0, vn) * dt) : overlap;
+          // The element starts where the particle stands, and rises back
+          // to the mean wall over its diameter (element_height).
+          const double h = element_height(gap, R, a_overlap);
+          const double rise = std::atan(std::tan(gamma) - h / (2.0 * R));
+          travel = vt < 0.0 ? -1.0 : 1.0;
+          g = travel * rise;  // towards the direction of travel
+          turned(g, mx, my);
+          ax = xi;
+          ay = yi;
           overlap = a_overlap;
         }
         touch(wall, R - overlap, mx, my);

@@ -29,9 +29,25 @@
 // would not: the force would do work along n' that the spring never
 // stored, 2 tan^2(gamma) of a head-on impact's energy gained). A contact
 // that lasts (a bed resting or sliding on the wall) meets the next element
-// after each diameter of travel, drawn at the impact angle of that moment,
-// with the overlap carried on, so that it neither climbs nor sinks along
-// one plane for long: at most element_rise() above the wall.
+// after each diameter of travel, with the overlap carried on (no jump in
+// the spring's force). That element is drawn without the shadow (as if met
+// head-on): the shadow weights the elements a particle in flight can land
+// on, but a particle sliding along the wall follows its profile, down the
+// faces turned away as well as up the ones facing it.
+//
+// The elements form a profile about the real wall, not a random walk away
+// from it: each starts at the surface under the particle, at a height h
+// above the real wall (element_height: below it, h < 0, after elements
+// that faced away), and its drawn slope is tilted by h over a diameter,
+// tan(g) = tan(gamma) - h / d, so that it ends where the drawn slope alone
+// would take it from the real wall. Heights then stay within one
+// element's rise, 2R tan(gamma), of the wall. And an element lies only
+// ahead of where it was met: a particle that climbs one, turns and slides
+// back behind that point meets the next element there. Without either,
+// successive elements let particles pressed to a rough wall (2000 m/s^2,
+// 5 degrees) sink through it, centres below the wall within 0.04 s
+// (tests/wall_roughness_test.cpp), and the paper's 30 m/s / 0.32 slug at
+// 5 degrees overlap beyond 0.5 d 0.02 s after the gas started.
 //
 // The draws come from a counter-based hash of (seed, particle, wall, step),
 // not from a generator's state: the same on any number of threads and in
@@ -70,6 +86,14 @@ inline double impact_angle(double vn, double vt) {
   if (vn <= 0.0) return vt == 0.0 ? 0.5 * std::numbers::pi : 0.0;
   return std::atan2(vn, std::abs(vt));
 }
+
+// The height above the real wall (along its normal; < 0 inside it) of an
+// element's surface under a particle whose centre is `gap` from the real
+// wall and `overlap` into the element.
+inline double element_height(double gap, double radius, double overlap) { return gap - (radius - overlap); }
+
+// The draw of a lasting contact's next element: no shadow.
+inline constexpr double lasting_contact_angle = 0.5 * std::numbers::pi;
 
 // The normal distribution is cut at 4 sigma (6e-5 of its draws), so that
 // an element is never steeper than kInclinationCut sigma.
