@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "reports/gnuplot.hpp"
+#include "reports/sensitivity.hpp"
 #include "study/input/scene_file.hpp"
 #include "study/run/classify_frames.hpp"
 
@@ -90,11 +91,15 @@ std::optional<Figure> label_over_time(const ReportStudy& study, const std::strin
       t0 = std::min(t0, a);
       t1 = std::max(t1, b);
     }
+    // The row's name: its variant (a sensitivity study's choice), the map's
+    // point and its seed.
+    const std::string& key = row.run->case_key;
+    const std::string variant = variant_of(key);
+    const std::size_t seed = key.find("seed=");
     ytics += fmt::format("{}{} {}", ytics.empty() ? "" : ", ",
-                         gnuplot_quote(fmt::format("{} m/s, {}{}", shown(row.run->gas_velocity), shown(row.run->loading),
-                                                   row.run->case_key.find("seed=") != std::string::npos
-                                                       ? ", " + row.run->case_key.substr(row.run->case_key.find("seed="))
-                                                       : std::string())),
+                         gnuplot_quote(fmt::format("{}{} m/s, {}{}", variant.empty() ? "" : variant + ": ",
+                                                   shown(row.run->gas_velocity), shown(row.run->loading),
+                                                   seed != std::string::npos ? ", " + key.substr(seed) : std::string())),
                          y);
     double last_change = 0;
     const std::string seq = sequence(row.windows, last_change);
@@ -109,20 +114,20 @@ std::optional<Figure> label_over_time(const ReportStudy& study, const std::strin
   const int height = std::max(300, 120 + 16 * n);
   std::string body = fmt::format(
       "set title {}\nset xlabel 'time (s)'\nset xrange [{}:{}]\nset yrange [0.4:{}]\nset ytics ({}) font ',8'\n"
-      "set grid xtics lc rgb '#dddddd'\nset style fill solid 1.0 noborder\nset key outside right top\nset lmargin 30\n",
+      "set grid xtics lc rgb '#dddddd'\nset style fill solid 1.0 noborder\nset key outside right top\nset lmargin 45\n",
       gnuplot_quote(fmt::format("Study {}: each {} s window labelled alone ({} pipe)", study.name, shown(label_window_s),
                                 horizontal ? "horizontal" : "vertical")),
       number(t0), number(t1 > t0 ? t1 : t0 + 1), n + 0.6, ytics);
   const double from = classify_from_of(spec);
   if (std::isfinite(from))
     body += fmt::format("set arrow from {0},graph 0 to {0},graph 1 nohead lw 2 dt 2 lc rgb '#000000'\n"
-                        "set label 'classify.from' at {0},graph 1 offset 0.5,-1 font ',8'\n",
+                        "set label 'classify.from' at {0},graph 1 offset -2,0.7 font ',8'\n",
                         number(from));
   body += fmt::format("plot '{}.dat' using 2:1:3:(0.4):4 with boxxyerror lc rgb variable notitle", stem);
   for (const RegimeStyle& s : regime_styles())
     if (seen.count(s.name)) body += fmt::format(", NaN with boxes lc rgb '{}' title '{}'", s.colour, s.name);
   body += "\n";
-  write_file(dir, stem + ".gp", figure_script("label over time of study " + study.name, stem, stem + ".dat", 1100,
+  write_file(dir, stem + ".gp", figure_script("label over time of study " + study.name, stem, stem + ".dat", 1300,
                                               height, body));
   f.stem = stem;
   f.data = stem + ".dat";
