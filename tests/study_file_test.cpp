@@ -270,6 +270,7 @@ TEST(ShippedStudies, SensitivityStudiesAndMapsVaryWhatTheySay) {
                           Expect{"sensitivity/lift-horizontal.yaml", 64},
                           Expect{"sensitivity/porosity-horizontal.yaml", 64},
                           Expect{"sensitivity/wall-horizontal.yaml", 64},
+                          Expect{"sensitivity/pairs-horizontal.yaml", 32},
                           Expect{"sensitivity/start-horizontal.yaml", 48},
                           Expect{"sensitivity/gas-ramp-horizontal.yaml", 48}, Expect{"map-horizontal.yaml", 40},
                           Expect{"map-vertical.yaml", 48}}) {
@@ -302,6 +303,13 @@ TEST(ShippedStudies, SensitivityStudiesAndMapsVaryWhatTheySay) {
     walls.insert({c.scene.wall.damping, c.scene.wall_roughness});
   }
   EXPECT_EQ(walls.size(), 4u);
+  // The converse: the pairs at 0.9, the wall lowered.
+  std::set<double> pair_walls;
+  for (const auto& c : load_study(dir + "sensitivity/pairs-horizontal.yaml").cases) {
+    EXPECT_EQ(c.scene.contact.damping, 0.9) << c.key;
+    pair_walls.insert(c.scene.wall.damping);
+  }
+  EXPECT_EQ(pair_walls, (std::set<double>{0.309, 0.6}));
   std::set<InitKind> inits;
   for (const auto& c : load_study(dir + "sensitivity/start-horizontal.yaml").cases) inits.insert(c.scene.particles.init);
   EXPECT_EQ(inits, (std::set<InitKind>{InitKind::block, InitKind::poured, InitKind::random}));
