@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <set>
 #include <vector>
 #include <yaml-cpp/yaml.h>
@@ -55,6 +56,7 @@ std::string sequence(const std::vector<Classification>& w, double& last_change) 
 std::optional<Figure> label_over_time(const ReportStudy& study, const std::string& spec, const std::string& db_dir,
                                       bool horizontal, const std::string& dir) {
   std::vector<Row> rows;
+  std::vector<std::string> unread;  // runs whose frames.csv is there but could not be read
   for (const StudyRun& r : study.runs) {
     if ((r.orientation != "vertical") != horizontal || r.status != "done" || r.output_dir.empty()) continue;
     const std::string frames = (fs::path(db_dir) / r.output_dir / "frames.csv").string();
@@ -65,7 +67,9 @@ std::optional<Figure> label_over_time(const ReportStudy& study, const std::strin
       rows.push_back({&r, start, labels_over_time(frames, pipe_geometry(scene), start, label_window_s)});
     } catch (const std::exception&) {
       // A case folder that no longer matches its row (moved, rewritten,
-      // truncated by a killed run) is left out of this figure, not guessed at.
+      // truncated by a killed run) is left out of this figure, not
+      // guessed at, and the caption says so.
+      unread.push_back(r.case_key);
     }
   }
   if (rows.empty()) return std::nullopt;
@@ -137,6 +141,10 @@ std::optional<Figure> label_over_time(const ReportStudy& study, const std::strin
       "labels the run from its one window (dashed: the study's classify.from). When the label settles is when the "
       "paper's figures can be compared with it.",
       shown(label_window_s));
+  if (!unread.empty())
+    f.caption += fmt::format(" Left out, their frames.csv unreadable against their stored scene: {}{}.",
+                             fmt::join(unread.begin(), unread.begin() + std::min<std::size_t>(unread.size(), 5), ", "),
+                             unread.size() > 5 ? fmt::format(" and {} more", unread.size() - 5) : "");
   return f;
 }
 

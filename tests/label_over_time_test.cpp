@@ -67,6 +67,8 @@ TEST(LabelOverTime, TheReportDrawsARowPerRunAndSaysWhenTheLabelSettled) {
   TempDir dir;
   const std::string db_path = (dir / "lot.sqlite").string();
   dir.write("lot/case-a/frames.csv", slug_then_suspension());
+  // The second run's frames hold a particle outside its pipe: left out, and said.
+  dir.write("lot/case-b/frames.csv", "t,id,x,y,vx,vy,omega\n0.600000,0,0.5,0.07,0,0,0\n");
   {
     Database db(db_path, Database::Mode::read_write);
     const auto study = db.ensure_study("lot", "study: lot\nclassify: {from: 0.8}\n");
@@ -78,7 +80,6 @@ TEST(LabelOverTime, TheReportDrawsARowPerRunAndSaysWhenTheLabelSettled) {
       pneumap::RunResult result;
       result.status = "done";
       result.wall_seconds = 1;
-      // The second run's folder holds no frames: it is left out of the figure.
       result.output_dir = contains(c->case_key, "0.08") ? "lot/case-a" : "lot/case-b";
       result.labels.push_back({"concentration", "2", "homogeneous", 0.9});
       db.finish(c->id, result);
@@ -90,11 +91,13 @@ TEST(LabelOverTime, TheReportDrawsARowPerRunAndSaysWhenTheLabelSettled) {
   ASSERT_TRUE(fs::exists(out / "label-over-time-horizontal.png"));
   ASSERT_TRUE(fs::exists(out / "label-over-time-horizontal.svg"));
   const std::string data = read_text(out / "label-over-time-horizontal.dat");
-  EXPECT_EQ(lines_of(data).size(), 1u + 5u) << data;  // a header, one line per window of the one run with frames
+  EXPECT_EQ(lines_of(data).size(), 1u + 5u) << data;  // a header, one line per window of the one run read
   EXPECT_TRUE(contains(read_text(out / "label-over-time-horizontal.gp"), "classify.from"));
   const std::string index = read_text(dir / "rep" / "index.html");
   EXPECT_TRUE(contains(index, "slug 0.5-0.69, homogeneous 0.7-0.99")) << index;
   EXPECT_TRUE(contains(index, "0.7 (0.2 after the gas)")) << index;
+  EXPECT_TRUE(contains(index, "Left out, their frames.csv unreadable against their stored scene: "
+                              "gas.velocity=30;particles.loading=0.16;seed=1.")) << index;
 }
 
 }  // namespace
