@@ -270,7 +270,7 @@ TEST(ShippedStudies, SensitivityStudiesAndMapsVaryWhatTheySay) {
                           Expect{"sensitivity/lift-horizontal.yaml", 64},
                           Expect{"sensitivity/porosity-horizontal.yaml", 64},
                           Expect{"sensitivity/wall-horizontal.yaml", 64},
-                          Expect{"sensitivity/pairs-horizontal.yaml", 32},
+                          Expect{"sensitivity/pairs-horizontal.yaml", 48},
                           Expect{"sensitivity/start-horizontal.yaml", 48},
                           Expect{"sensitivity/gas-ramp-horizontal.yaml", 48}, Expect{"map-horizontal.yaml", 40},
                           Expect{"map-vertical.yaml", 48}}) {
@@ -309,7 +309,7 @@ TEST(ShippedStudies, SensitivityStudiesAndMapsVaryWhatTheySay) {
     EXPECT_EQ(c.scene.contact.damping, 0.9) << c.key;
     pair_walls.insert(c.scene.wall.damping);
   }
-  EXPECT_EQ(pair_walls, (std::set<double>{0.309, 0.6}));
+  EXPECT_EQ(pair_walls, (std::set<double>{0.309, 0.6, 0.75}));
   std::set<InitKind> inits;
   for (const auto& c : load_study(dir + "sensitivity/start-horizontal.yaml").cases) inits.insert(c.scene.particles.init);
   EXPECT_EQ(inits, (std::set<InitKind>{InitKind::block, InitKind::poured, InitKind::random}));

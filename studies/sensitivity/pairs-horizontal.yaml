@@ -2,7 +2,7 @@
 # (paper-horizontal.yaml's scene) with the pairs' restitution at 0.9,
 # the value that alone carries the 30 m/s solids in suspension
 # (restitution-horizontal: homogeneous at 0.08 and 0.16), and the wall's
-# lowered to 0.309 (the damping-ratio reading of Table 1) or 0.6. With
+# lowered to 0.309 (the damping-ratio reading of Table 1), 0.6 or 0.75. With
 # the pairs at 0.309 the wall's restitution moved little
 # (wall-horizontal); this asks the converse: do the pairs carry the 30 m/s
 # flow, and can a dissipative wall keep the 10 m/s beds on it (the paper's
@@ -19,7 +19,7 @@ scene:
   time: {duration: 2.0}
   output: {every: 0.01}
 sweep:
-  wall.damping: [0.309, 0.6]
+  wall.damping: [0.309, 0.6, 0.75]
   gas.velocity: [10, 30]
   particles.loading: [0.08, 0.16, 0.24, 0.32]
 seeds: [1, 2]
