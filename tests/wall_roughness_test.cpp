@@ -228,7 +228,7 @@ TEST(RoughWall, GrazingImpactsLeaveSteeperThanOffASmoothWall) {
 // degrees) below R, the spring's static overlap aside. Anchoring each
 // element where the particle stood without the return to the wall, or
 // keeping an element behind the point it was met at, let them sink
-// through the wall (centres below y = 0 within 0.04 s).
+// through the wall (centres below y = 0 within 0.08 s).
 TEST(RoughWall, ParticlesPressedOnItStayWithinOneElementOfTheWall) {
   SceneParams s = bare_scene();
   s.pipe.orientation = Orientation::horizontal;

@@ -45,7 +45,7 @@
 // ahead of where it was met: a particle that climbs one, turns and slides
 // back behind that point meets the next element there. Without either,
 // successive elements let particles pressed to a rough wall (2000 m/s^2,
-// 5 degrees) sink through it, centres below the wall within 0.04 s
+// 5 degrees) sink through it, centres below the wall within 0.08 s
 // (tests/wall_roughness_test.cpp), and the paper's 30 m/s / 0.32 slug at
 // 5 degrees overlap beyond 0.5 d 0.02 s after the gas started.
 //
