@@ -1,7 +1,6 @@
 #include "reports/label_over_time.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -12,22 +11,13 @@
 #include "reports/gnuplot.hpp"
 #include "reports/sensitivity.hpp"
 #include "study/input/scene_file.hpp"
+#include "study/input/study_file.hpp"
 #include "study/run/classify_frames.hpp"
 
 namespace pneumap {
 namespace {
 
 namespace fs = std::filesystem;
-
-// classify.from of the study file's text; NaN when it has none.
-double classify_from_of(const std::string& spec) {
-  try {
-    const YAML::Node root = YAML::Load(spec);
-    if (root["classify"] && root["classify"]["from"]) return root["classify"]["from"].as<double>();
-  } catch (const YAML::Exception&) {
-  }
-  return NAN;
-}
 
 struct Row {
   const StudyRun* run;
@@ -62,7 +52,9 @@ std::optional<Figure> label_over_time(const ReportStudy& study, const std::strin
     const std::string frames = (fs::path(db_dir) / r.output_dir / "frames.csv").string();
     if (!fs::exists(frames)) continue;
     try {
-      const SceneParams scene = scene_from_yaml(YAML::Load(r.scene), "the stored scene of " + r.case_key, "");
+      // Relative paths in the scene (particles.file) start at its case folder, where the runner wrote it.
+      const SceneParams scene = scene_from_yaml(YAML::Load(r.scene), "the stored scene of " + r.case_key,
+                                                (fs::path(db_dir) / r.output_dir).string());
       const double start = default_classify_from(scene);
       rows.push_back({&r, start, labels_over_time(frames, pipe_geometry(scene), start, label_window_s)});
     } catch (const std::exception&) {
@@ -122,11 +114,10 @@ std::optional<Figure> label_over_time(const ReportStudy& study, const std::strin
       gnuplot_quote(fmt::format("Study {}: each {} s window labelled alone ({} pipe)", study.name, shown(label_window_s),
                                 horizontal ? "horizontal" : "vertical")),
       number(t0), number(t1 > t0 ? t1 : t0 + 1), n + 0.6, ytics);
-  const double from = classify_from_of(spec);
-  if (std::isfinite(from))
+  if (const std::optional<double> from = study_classify_from(spec))
     body += fmt::format("set arrow from {0},graph 0 to {0},graph 1 nohead lw 2 dt 2 lc rgb '#000000'\n"
                         "set label 'classify.from' at {0},graph 1 offset -2,0.7 font ',8'\n",
-                        number(from));
+                        number(*from));
   body += fmt::format("plot '{}.dat' using 2:1:3:(0.4):4 with boxxyerror lc rgb variable notitle", stem);
   for (const RegimeStyle& s : regime_styles())
     if (seen.count(s.name)) body += fmt::format(", NaN with boxes lc rgb '{}' title '{}'", s.colour, s.name);

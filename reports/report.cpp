@@ -97,6 +97,7 @@ ReportSummary write_report(const ReportOptions& opt) {
   }
 
   ReportSummary summary;
+  const std::string db_dir = fs::path(opt.db_path).parent_path().string();  // where the runs' output_dir start
   fs::create_directories(opt.out_dir);
   std::string body;
   std::string contents;
@@ -130,7 +131,7 @@ ReportSummary write_report(const ReportOptions& opt) {
     for (bool horizontal : {true, false})
       if (auto f = sensitivity_panels(db, study, horizontal, dir)) draw(*f, main_figures);
     for (bool horizontal : {true, false})
-      if (auto f = label_over_time(study, rec.spec, fs::path(opt.db_path).parent_path().string(), horizontal, dir)) draw(*f, main_figures);
+      if (auto f = label_over_time(study, rec.spec, db_dir, horizontal, dir)) draw(*f, main_figures);
     if (auto f = stability_map(study, dir)) draw(*f, main_figures);
     if (auto f = error_vs_runtime(db, study, rec.spec, dir, peers)) draw(*f, main_figures);
     for (bool horizontal : {true, false})

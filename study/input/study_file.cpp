@@ -474,6 +474,16 @@ SweepMode study_sweep_mode(const std::string& spec) {
   return SweepMode::grid;
 }
 
+std::optional<double> study_classify_from(const std::string& spec) {
+  try {
+    const YAML::Node root = YAML::Load(spec);
+    if (root.IsMap() && root["classify"] && root["classify"].IsMap() && root["classify"]["from"])
+      return root["classify"]["from"].as<double>();
+  } catch (const YAML::Exception&) {
+  }
+  return std::nullopt;
+}
+
 std::vector<std::string> study_file_keys() {
   std::vector<std::string> keys;
   for (std::string_view k : study_keys) {

@@ -96,6 +96,10 @@ std::vector<std::string> study_swept_paths(const std::string& spec);
 // The sweep_mode of a stored study file's text (grid when absent or unreadable).
 SweepMode study_sweep_mode(const std::string& spec);
 
+// The classify.from of a stored study file's text (nullopt when absent,
+// not a number, or the text unreadable).
+std::optional<double> study_classify_from(const std::string& spec);
+
 // Reads, expands and validates a study file. Throws SceneInputError.
 Study load_study(const std::string& path);
 

@@ -25,9 +25,9 @@ double default_classify_from(const SceneParams& s) { return s.gas.enabled ? s.ga
 
 namespace {
 
-// Feeds `take` every frame of `frames_path` at t >= from, its particles
-// checked against the pipe; throws as classify_frames_file says. `take`
-// returns nothing; the frames' span comes back for the messages.
+// Feeds `take` every frame of `frames_path` at t >= from, in time order,
+// its particles checked against the pipe; throws as classify_frames_file
+// says (a bad row, a particle outside the pipe, no frame at t >= from).
 template <class Take>
 void read_frames(const std::string& frames_path, const PipeGeometry& pipe, double from, Take take) {
   FramesCsvReader reader(frames_path);
