@@ -173,7 +173,7 @@ void Simulation::step() {
   clear_forces();
   if (gas_ && !gas_on_ && time() >= scene_.gas.start - 0.5 * dt_) {
     gas_on_ = true;
-    if (scene_.gas.ramp > 0) gas_->set_inlet_fraction(0.0);
+    gas_->set_inlet_fraction(inlet_fraction_at(scene_.gas.start));
     gas_->start_uniform();
     steps_since_fluid_ = fluid_substeps_;
     build_plan();
@@ -222,9 +222,7 @@ void Simulation::fluid_step() {
   coupling_->feed_gas(p_, *gas_);
   if (scene_.time.fluid_dt_auto) fluid_substeps_ = adaptive_fluid_substeps();
   const double fluid_dt = static_cast<double>(fluid_substeps_) * dt_;
-  // gas.ramp: the inlet of this step, at its end (implicit Euler).
-  if (scene_.gas.ramp > 0)
-    gas_->set_inlet_fraction(std::min(1.0, (time() + fluid_dt - scene_.gas.start) / scene_.gas.ramp));
+  gas_->set_inlet_fraction(inlet_fraction_at(time() + fluid_dt));  // at the step's end (implicit Euler)
   const GasStepReport r = gas_->step(fluid_dt);
   gas_speed_before_ = gas_speed_;
   gas_speed_ = r.max_cfl * scene_.gas.cell / fluid_dt;
@@ -282,6 +280,11 @@ long cfl_fluid_substeps(const SceneParams& s, double speed) {
 // shrink at once but grows by at most max_fluid_growth per step, so a
 // flow that accelerates within a step is not met with a step sized for
 // the calm before it.
+double Simulation::inlet_fraction_at(double t) const {
+  const GasParams& g = scene_.gas;
+  return g.ramp > 0 ? std::clamp((t - g.start) / g.ramp, 0.0, 1.0) : 1.0;
+}
+
 long Simulation::adaptive_fluid_substeps() const {
   const double growth = gas_speed_before_ > 0 ? std::max(1.0, gas_speed_ / gas_speed_before_) : 1.0;
   const long n = cfl_fluid_substeps(scene_, std::max(gas_speed_ * growth, scene_.gas.velocity));

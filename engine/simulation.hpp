@@ -149,6 +149,8 @@ class Simulation {
   void wrap_periodic();
   void fluid_step();
   long adaptive_fluid_substeps() const;
+  // gas.ramp: the share of gas.velocity the inlet blows at time t (1 without a ramp).
+  double inlet_fraction_at(double t) const;
   Velocity velocity(std::size_t slot) const;  // at time(), second order
 
   SceneParams scene_;
