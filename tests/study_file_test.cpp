@@ -271,6 +271,7 @@ TEST(ShippedStudies, SensitivityStudiesAndMapsVaryWhatTheySay) {
                           Expect{"sensitivity/porosity-horizontal.yaml", 64},
                           Expect{"sensitivity/wall-horizontal.yaml", 64},
                           Expect{"sensitivity/pairs-horizontal.yaml", 48},
+                          Expect{"sensitivity/pairs-vertical.yaml", 16},
                           Expect{"sensitivity/start-horizontal.yaml", 48},
                           Expect{"sensitivity/gas-ramp-horizontal.yaml", 48}, Expect{"map-horizontal.yaml", 40},
                           Expect{"map-vertical.yaml", 48}}) {
@@ -310,6 +311,15 @@ TEST(ShippedStudies, SensitivityStudiesAndMapsVaryWhatTheySay) {
     pair_walls.insert(c.scene.wall.damping);
   }
   EXPECT_EQ(pair_walls, (std::set<double>{0.309, 0.6, 0.75}));
+  // The same contacts on the vertical cases, and under the porosity and
+  // start studies, whose first variant is then pairs-horizontal's wall 0.75.
+  for (const char* file : {"sensitivity/pairs-vertical.yaml", "sensitivity/porosity-horizontal.yaml",
+                           "sensitivity/start-horizontal.yaml"}) {
+    for (const auto& c : load_study(dir + file).cases) {
+      EXPECT_EQ(c.scene.contact.damping, 0.9) << file << ' ' << c.key;
+      EXPECT_EQ(c.scene.wall.damping, 0.75) << file << ' ' << c.key;
+    }
+  }
   std::set<InitKind> inits;
   for (const auto& c : load_study(dir + "sensitivity/start-horizontal.yaml").cases) inits.insert(c.scene.particles.init);
   EXPECT_EQ(inits, (std::set<InitKind>{InitKind::block, InitKind::poured, InitKind::random}));
