@@ -40,7 +40,7 @@ for u in speeds:
             labs = [r['regime'] if r['status']=='done' else r['status'] for r in rs]
             if pl != '-': score[v] += sum(l == pl for l in labs)/len(labs); ran[v] += 1
             m = lambda k: sum(f(r,k) for r in rs)/len(rs)
-            share = lambda k: '-' if m(k) != m(k) else f'{m(k):.2f}'  # no heaps in a vertical pipe
+            share = lambda k: '-' if m(k) != m(k) else f'{m(k):.2f}'  # nan: no heaps in a vertical pipe, no statistics from an unstable run
             row += ' ' + '/'.join(AB.get(l,l) for l in labs) + f" {share('suspended_share')} / {share('heap_share')} / {share('largest_spanning_share')} |"
         print(row)
 print('| paper\'s label, share of seeds |' + ''.join(f' {score[v]:.1f} of {ran[v]} |' for v in variants))
