@@ -16,7 +16,7 @@ scene:
   time: {duration: 2.0}  # the accuracy defaults: dt and fluid_dt auto (docs/scene.md)
   output: {every: 0.01}
 sweep:
-  wall.damping: [0.75]
+  wall.damping: [0.75]  # one value, the base's: the case keys name the wall, as pairs-horizontal's do
   gas.velocity: [14, 24]
   particles.loading: [0.08, 0.16, 0.24, 0.32]
 seeds: [1, 2]

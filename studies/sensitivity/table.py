@@ -4,9 +4,10 @@ per case (the paper's label beside it) and variant, each seed's label, then
 the seeds' mean suspended / heap / largest spanning share; the last row counts
 the paper's label over the seeds (a case whose seeds split counts half).
 A variant is a case key less its gas.velocity, particles.loading and seed.
-  studies/sensitivity/table.py CSV [CSV ...] [--vertical]"""
-import csv, sys, collections
-import os
+  studies/sensitivity/table.py CSV [CSV ...] [--vertical]
+`pneumap report` draws the like from a database; this reads the CSVs kept in
+docs/sensitivity/, whose databases are not kept."""
+import collections, csv, os, sys
 REGIMES = os.path.join(os.path.dirname(os.path.abspath(__file__)), '../../docs/reference/paper-regimes.csv')
 def paper(orientation):  # the paper's labels, (speed, loading) -> regime
     return {(float(r['gas_velocity']), float(r['loading'])): r['regime']
@@ -26,7 +27,7 @@ for path in args:
         cells[(var,u,a)].append(r)
 def f(r,k):
     try: return float(r[k])
-    except: return float('nan')
+    except ValueError: return float('nan')  # empty: no such statistic
 print('| case (paper) | ' + ' | '.join(variants) + ' |')
 print('|---|' + '---|'*len(variants))
 score = collections.Counter(); ran = collections.Counter()  # cases the paper labels that the variant ran
@@ -39,8 +40,9 @@ for u in speeds:
             if not rs: row += ' |'; continue
             labs = [r['regime'] if r['status']=='done' else r['status'] for r in rs]
             if pl != '-': score[v] += sum(l == pl for l in labs)/len(labs); ran[v] += 1
-            m = lambda k: sum(f(r,k) for r in rs)/len(rs)
-            share = lambda k: '-' if m(k) != m(k) else f'{m(k):.2f}'  # nan: no heaps in a vertical pipe, no statistics from an unstable run
+            def share(k):  # the seeds' mean; nan: no heaps in a vertical pipe, no statistics from an unstable run
+                mean = sum(f(r,k) for r in rs)/len(rs)
+                return '-' if mean != mean else f'{mean:.2f}'
             row += ' ' + '/'.join(AB.get(l,l) for l in labs) + f" {share('suspended_share')} / {share('heap_share')} / {share('largest_spanning_share')} |"
         print(row)
 print('| paper\'s label, share of seeds |' + ''.join(f' {score[v]:.1f} of {ran[v]} |' for v in variants))
