@@ -269,10 +269,12 @@ TEST(ShippedStudies, SensitivityStudiesAndMapsVaryWhatTheySay) {
                           Expect{"sensitivity/roughness-horizontal.yaml", 48},
                           Expect{"sensitivity/lift-horizontal.yaml", 64},
                           Expect{"sensitivity/porosity-horizontal.yaml", 64},
+                          Expect{"sensitivity/porosity-elastic-horizontal.yaml", 64},
                           Expect{"sensitivity/wall-horizontal.yaml", 64},
                           Expect{"sensitivity/pairs-horizontal.yaml", 48},
                           Expect{"sensitivity/pairs-vertical.yaml", 16},
                           Expect{"sensitivity/start-horizontal.yaml", 48},
+                          Expect{"sensitivity/start-elastic-horizontal.yaml", 48},
                           Expect{"sensitivity/gas-ramp-horizontal.yaml", 48}, Expect{"map-horizontal.yaml", 40},
                           Expect{"map-vertical.yaml", 48}}) {
     SCOPED_TRACE(e.file);
@@ -311,18 +313,31 @@ TEST(ShippedStudies, SensitivityStudiesAndMapsVaryWhatTheySay) {
     pair_walls.insert(c.scene.wall.damping);
   }
   EXPECT_EQ(pair_walls, (std::set<double>{0.309, 0.6, 0.75}));
-  // The same contacts on the vertical cases, and under the porosity and
-  // start studies, whose first variant is then pairs-horizontal's wall 0.75.
-  for (const char* file : {"sensitivity/pairs-vertical.yaml", "sensitivity/porosity-horizontal.yaml",
-                           "sensitivity/start-horizontal.yaml"}) {
+  // The same contacts on the vertical cases, and under the elastic porosity
+  // and start studies, whose first variant is then pairs-horizontal's wall 0.75.
+  for (const char* file : {"sensitivity/pairs-vertical.yaml", "sensitivity/porosity-elastic-horizontal.yaml",
+                           "sensitivity/start-elastic-horizontal.yaml"}) {
     for (const auto& c : load_study(dir + file).cases) {
       EXPECT_EQ(c.scene.contact.damping, 0.9) << file << ' ' << c.key;
       EXPECT_EQ(c.scene.wall.damping, 0.75) << file << ' ' << c.key;
     }
   }
-  std::set<InitKind> inits;
-  for (const auto& c : load_study(dir + "sensitivity/start-horizontal.yaml").cases) inits.insert(c.scene.particles.init);
-  EXPECT_EQ(inits, (std::set<InitKind>{InitKind::block, InitKind::poured, InitKind::random}));
+  // The plain porosity and start studies keep Table 1 as the default reads
+  // it (a damping ratio of 0.35 for pairs and, by default, the wall), so
+  // that those choices are judged on the contacts the paper gives.
+  const Study paper = load_study(dir + "paper-horizontal.yaml");
+  for (const char* file : {"sensitivity/porosity-horizontal.yaml", "sensitivity/start-horizontal.yaml"}) {
+    for (const auto& c : load_study(dir + file).cases) {
+      EXPECT_EQ(c.scene.contact.damping, paper.cases.front().scene.contact.damping) << file << ' ' << c.key;
+      EXPECT_EQ(c.scene.contact.damping_is, paper.cases.front().scene.contact.damping_is) << file << ' ' << c.key;
+      EXPECT_EQ(c.scene.wall.damping, paper.cases.front().scene.wall.damping) << file << ' ' << c.key;
+    }
+  }
+  for (const char* file : {"sensitivity/start-horizontal.yaml", "sensitivity/start-elastic-horizontal.yaml"}) {
+    std::set<InitKind> inits;
+    for (const auto& c : load_study(dir + file).cases) inits.insert(c.scene.particles.init);
+    EXPECT_EQ(inits, (std::set<InitKind>{InitKind::block, InitKind::poured, InitKind::random})) << file;
+  }
   std::set<double> ramps;
   for (const auto& c : load_study(dir + "sensitivity/gas-ramp-horizontal.yaml").cases) ramps.insert(c.scene.gas.ramp);
   EXPECT_EQ(ramps, (std::set<double>{0.0, 0.1, 0.3}));

@@ -2,18 +2,15 @@
 # scene) with eq. 19's kernel (paper_3x3) or the smooth one, each with the
 # paper's pseudo-3D slab or Hoomans et al.'s 2D-to-3D conversion
 # (gas.porosity, gas.porosity_3d; docs/scene.md). Two seeds.
-# The contacts are those that gave the most of the paper's labels so far
-# (pairs-horizontal.yaml: pairs at 0.9, the wall at 0.75), so that the
-# porosity is judged where it could still decide a case; the first variant
-# (paper_3x3, slab) is then pairs-horizontal's wall.damping=0.75, the same
-# scene.
+# Table 1's contacts as the default reads them (damping ratio 0.35, the
+# wall as the pairs); porosity-elastic-horizontal.yaml varies the same choice
+# under elastic pairs (0.9) and a wall of 0.75.
 study: porosity-horizontal
 scene:
   name: paper-horizontal
   pipe: {orientation: horizontal, length: 1.0, diameter: 0.04, ends: closed_until_gas}
   particles: {loading: 0.08, diameter: 2.8e-3, density: 1123, init: block, spacing: 1.2}
-  contact: {stiffness: 5.0e3, damping: 0.9, damping_is: restitution, friction: 0.3}
-  wall: {damping: 0.75, damping_is: restitution}
+  contact: {stiffness: 5.0e3, damping: 0.35, friction: 0.3}
   gas: {density: 1.205, viscosity: 1.8e-5, velocity: 10.0, start: 0.5, cell: 4.0e-3}
   time: {duration: 2.0}
   output: {every: 0.01}
