@@ -270,6 +270,7 @@ TEST(ShippedStudies, SensitivityStudiesAndMapsVaryWhatTheySay) {
                           Expect{"sensitivity/lift-horizontal.yaml", 64},
                           Expect{"sensitivity/porosity-horizontal.yaml", 64},
                           Expect{"sensitivity/porosity-elastic-horizontal.yaml", 64},
+                          Expect{"sensitivity/porosity-vertical.yaml", 32},
                           Expect{"sensitivity/wall-horizontal.yaml", 64},
                           Expect{"sensitivity/pairs-horizontal.yaml", 48},
                           Expect{"sensitivity/pairs-vertical.yaml", 16},
@@ -326,13 +327,20 @@ TEST(ShippedStudies, SensitivityStudiesAndMapsVaryWhatTheySay) {
   // it (a damping ratio of 0.35 for pairs and, by default, the wall), so
   // that those choices are judged on the contacts the paper gives.
   const Study paper = load_study(dir + "paper-horizontal.yaml");
-  for (const char* file : {"sensitivity/porosity-horizontal.yaml", "sensitivity/start-horizontal.yaml"}) {
+  for (const char* file : {"sensitivity/porosity-horizontal.yaml", "sensitivity/start-horizontal.yaml",
+                           "sensitivity/porosity-vertical.yaml"}) {
     for (const auto& c : load_study(dir + file).cases) {
       EXPECT_EQ(c.scene.contact.damping, paper.cases.front().scene.contact.damping) << file << ' ' << c.key;
       EXPECT_EQ(c.scene.contact.damping_is, paper.cases.front().scene.contact.damping_is) << file << ' ' << c.key;
       EXPECT_EQ(c.scene.wall.damping, paper.cases.front().scene.wall.damping) << file << ' ' << c.key;
     }
   }
+  std::set<PorosityKernel> kernels;
+  for (const auto& c : load_study(dir + "sensitivity/porosity-vertical.yaml").cases) {
+    EXPECT_EQ(c.scene.pipe.orientation, Orientation::vertical) << c.key;
+    kernels.insert(c.scene.gas.porosity);
+  }
+  EXPECT_EQ(kernels, (std::set<PorosityKernel>{PorosityKernel::paper_3x3, PorosityKernel::smooth}));
   for (const char* file : {"sensitivity/start-horizontal.yaml", "sensitivity/start-elastic-horizontal.yaml"}) {
     std::set<InitKind> inits;
     for (const auto& c : load_study(dir + file).cases) inits.insert(c.scene.particles.init);
