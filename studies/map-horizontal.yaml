@@ -1,8 +1,25 @@
 # Issue 13, the full horizontal map: 10 to 30 m/s every 5 m/s x loadings
-# 0.08-0.32, two seeds (40 cases), the paper's scene and Table 1 as the
-# defaults read it. The options the sensitivity studies settle are to be
-# named here, each with its reason, once they are settled
-# (studies/sensitivity/README.md); until then the paper as written.
+# 0.08-0.32, two seeds (40 cases), the paper's scene and Table 1.
+# The choices the paper leaves open (issue 13), each the paper as written;
+# the evidence is in docs/sensitivity/README.md ("The choices made"), the
+# counts below of the paper's 8 horizontal labels over two seeds:
+# - contact.damping 0.35 is a damping ratio (damping_is: ratio, e = 0.309),
+#   for the wall as for the pairs: Table 1's "viscous contact damping
+#   coefficient". Tsuji's alpha (e = 0.45) gives 1.5 against 2.0; only
+#   pairs at e = 0.9 (with the wall at 0.75: 4.0) carry the 30 m/s solids,
+#   and no reading of 0.35 gives 0.9; they cost the vertical map 1.5 of 7.
+# - wall.roughness 0 (smooth): 5 degrees gives 2.0 and lifts the 10 m/s
+#   flow the paper keeps on the wall.
+# - gas.lift [] (none; not in the paper's equations): Magnus 1.5,
+#   Saffman-Mei 2.5 (one seed of one case).
+# - gas.porosity paper_3x3, gas.porosity_3d slab: eq. 19's nine cells and
+#   the paper's depth of one diameter. The smooth kernel gains half a case
+#   (2.0 of 7 against 1.5) and holds the 30 m/s flow down.
+# - particles.init block, gas.ramp 0: the paper's settling heap and step;
+#   poured or random heaps 1.0 of 7 against 1.5, ramps 1.5 and 2.0.
+# - classify.from 1.0: the label is of the window 0.5 to 1.5 s after the
+#   gas start (49 of 80 restitution runs still change label between 0.1 s
+#   windows after 1.0 s).
 study: map-horizontal
 scene:
   name: paper-horizontal

@@ -1,7 +1,8 @@
 # Issue 13, the full vertical map: 14 to 24 m/s every 2 m/s x loadings
-# 0.08-0.32, two seeds (48 cases), the paper's scene and Table 1 as the
-# defaults read it; the settled options to be named here as in
-# map-horizontal.yaml.
+# 0.08-0.32, two seeds (48 cases), the paper's scene and Table 1. The
+# choices are map-horizontal.yaml's, for the same reasons; on the paper's
+# vertical cases Table 1's contacts give 6.0 of 7 labels over two seeds,
+# elastic pairs (0.9, wall 0.75) 4.5.
 study: map-vertical
 scene:
   name: paper-vertical

@@ -3,6 +3,9 @@
 # loadings 0.08-0.32. The expected labels are the paper's
 # (docs/reference/paper-regimes.csv). Loadings are by the paper's
 # definition: 0.16 is 1013 particles (the paper rounds 1000 to 0.16).
+# The choices the paper leaves open are each taken as the paper has them,
+# for the reasons named in map-horizontal.yaml (issue 13; the evidence in
+# docs/sensitivity/README.md).
 study: paper-horizontal
 scene:
   name: paper-horizontal

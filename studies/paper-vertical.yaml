@@ -3,6 +3,9 @@
 # loadings 0.08-0.32. The expected labels are the paper's
 # (docs/reference/paper-regimes.csv; it reports no label for 14 m/s
 # at 0.16).
+# The choices the paper leaves open are each taken as the paper has them,
+# for the reasons named in map-horizontal.yaml (issue 13; the evidence in
+# docs/sensitivity/README.md).
 study: paper-vertical
 scene:
   name: paper-vertical
