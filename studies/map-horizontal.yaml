@@ -5,9 +5,10 @@
 # counts below of the paper's 8 horizontal labels over two seeds:
 # - contact.damping 0.35 is a damping ratio (damping_is: ratio, e = 0.309),
 #   for the wall as for the pairs: Table 1's "viscous contact damping
-#   coefficient". Tsuji's alpha (e = 0.45) gives 1.5 against 2.0; only
-#   pairs at e = 0.9 (with the wall at 0.75: 4.0) carry the 30 m/s solids,
-#   and no reading of 0.35 gives 0.9; they cost the vertical map 1.5 of 7.
+#   coefficient". e = 0.45 (Tsuji's alpha for pairs) gives 1.5 against
+#   2.0; only pairs at e = 0.9 (with the wall at 0.75: 4.0) carry the
+#   30 m/s solids, no reading of 0.35 gives 0.9, and they cost the
+#   vertical map 1.5 of 7.
 # - wall.roughness 0 (smooth): 5 degrees gives 2.0 and lifts the 10 m/s
 #   flow the paper keeps on the wall.
 # - gas.lift [] (none; not in the paper's equations): Magnus 1.5,
