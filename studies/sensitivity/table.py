@@ -4,7 +4,8 @@ per case (the paper's label beside it) and variant, each seed's label, then
 the seeds' mean suspended / heap / largest spanning share; the last row counts
 the paper's label over the seeds (a case whose seeds split counts half).
 A variant is a case key less its gas.velocity, particles.loading and seed.
-  studies/sensitivity/table.py CSV [CSV ...] [--vertical]
+  studies/sensitivity/table.py CSV [CSV ...] [--vertical] [--map]
+--map: a row for every speed the CSVs hold (a full map), not only the paper's.
 `pneumap report` draws the like from a database; this reads the CSVs kept in
 docs/sensitivity/, whose databases are not kept."""
 import collections, csv, os, sys
@@ -16,7 +17,7 @@ AB = {'stratified':'strat','homogeneous':'homog','unclassified':'uncl','disperse
       'unstable':'UNST'}
 args = [a for a in sys.argv[1:] if not a.startswith('--')]
 exp = paper('vertical' if '--vertical' in sys.argv else 'horizontal')
-speeds = sorted({k[0] for k in exp}); loads = [0.08,0.16,0.24,0.32]
+loads = [0.08,0.16,0.24,0.32]
 cells = collections.defaultdict(list); variants = []
 for path in args:
     for r in csv.DictReader(open(path)):
@@ -25,6 +26,7 @@ for path in args:
         var = ';'.join(f'{k}={v}' for k,v in kv.items()) or 'base'
         if var not in variants: variants.append(var)
         cells[(var,u,a)].append(r)
+speeds = sorted({u for (_,u,_) in cells} if '--map' in sys.argv else {k[0] for k in exp})
 def f(r,k):
     try: return float(r[k])
     except ValueError: return float('nan')  # empty: no such statistic
