@@ -325,10 +325,11 @@ TEST(ShippedStudies, SensitivityStudiesAndMapsVaryWhatTheySay) {
   }
   // The plain porosity and start studies keep Table 1 as the default reads
   // it (a damping ratio of 0.35 for pairs and, by default, the wall), so
-  // that those choices are judged on the contacts the paper gives.
+  // that those choices are judged on the contacts the paper gives; the maps
+  // take those contacts too (docs/sensitivity/README.md, "The choices made").
   const Study paper = load_study(dir + "paper-horizontal.yaml");
   for (const char* file : {"sensitivity/porosity-horizontal.yaml", "sensitivity/start-horizontal.yaml",
-                           "sensitivity/porosity-vertical.yaml"}) {
+                           "sensitivity/porosity-vertical.yaml", "map-horizontal.yaml", "map-vertical.yaml"}) {
     for (const auto& c : load_study(dir + file).cases) {
       EXPECT_EQ(c.scene.contact.damping, paper.cases.front().scene.contact.damping) << file << ' ' << c.key;
       EXPECT_EQ(c.scene.contact.damping_is, paper.cases.front().scene.contact.damping_is) << file << ' ' << c.key;
