@@ -328,12 +328,14 @@ TEST(ShippedStudies, SensitivityStudiesAndMapsVaryWhatTheySay) {
   // that those choices are judged on the contacts the paper gives; the maps
   // take those contacts too (docs/sensitivity/README.md, "The choices made").
   const Study paper = load_study(dir + "paper-horizontal.yaml");
+  const ContactLaw& table1 = paper.cases.front().scene.contact;
+  const ContactLaw& table1_wall = paper.cases.front().scene.wall;
   for (const char* file : {"sensitivity/porosity-horizontal.yaml", "sensitivity/start-horizontal.yaml",
                            "sensitivity/porosity-vertical.yaml", "map-horizontal.yaml", "map-vertical.yaml"}) {
     for (const auto& c : load_study(dir + file).cases) {
-      EXPECT_EQ(c.scene.contact.damping, paper.cases.front().scene.contact.damping) << file << ' ' << c.key;
-      EXPECT_EQ(c.scene.contact.damping_is, paper.cases.front().scene.contact.damping_is) << file << ' ' << c.key;
-      EXPECT_EQ(c.scene.wall.damping, paper.cases.front().scene.wall.damping) << file << ' ' << c.key;
+      EXPECT_EQ(c.scene.contact.damping, table1.damping) << file << ' ' << c.key;
+      EXPECT_EQ(c.scene.contact.damping_is, table1.damping_is) << file << ' ' << c.key;
+      EXPECT_EQ(c.scene.wall.damping, table1_wall.damping) << file << ' ' << c.key;
     }
   }
   std::set<PorosityKernel> kernels;
