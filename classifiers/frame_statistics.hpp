@@ -54,6 +54,21 @@ struct FrameStatistics {
   double suspension_centroid = 0;  // as centroid_height, of the suspended particles; NaN when none
 
   std::vector<long long> dense_ids;  // sorted ids of the particles in dense regions
+
+  // Every field above, for a run's checkpoint (engine/state_archive.hpp).
+  template <class Archive>
+  void checkpoint(Archive& a) {
+    a.io(t), a.io(particles), a.io(axial_profile), a.io(transverse_profile), a.io(axial_cv), a.io(axial_cv_excess);
+    a.io(centroid_height), a.io(mean_axial_velocity);
+    a.io(regions), a.io(dense_share), a.io(largest_region_share), a.io(region_length), a.io(region_height);
+    a.io(spanning_share), a.io(largest_spanning_share);
+    a.io(heaps), a.io(heap_share), a.io(heap_cover), a.io(bed_share), a.io(layer_share), a.io(layer_cover);
+    a.io(layer_thickness);
+    a.io(wall_band_share), a.io(wall_band_uniform_share), a.io(wall_band_cover), a.io(wall_band_step);
+    a.io(above_band_centroid);
+    a.io(suspended_share), a.io(suspension_centroid);
+    a.io(dense_ids);
+  }
 };
 
 // Throws std::invalid_argument when a particle lies outside the pipe.

@@ -65,6 +65,14 @@ class RegimeClassifier {
   // Throws std::logic_error when no frame was added.
   Classification result() const;
 
+  // The frames' statistics and the persistence sums, for a run's
+  // checkpoint (engine/state_archive.hpp).
+  template <class Archive>
+  void checkpoint(Archive& a) {
+    a.section("classifier");
+    a.io(frames_), a.io(persisting_), a.io(dense_before_);
+  }
+
  private:
   PipeGeometry pipe_;
   std::vector<FrameStatistics> frames_;

@@ -12,7 +12,9 @@ namespace {
 // Schema, one entry per version: migration k takes a database from
 // version k to k + 1. Version 1 is the tables of docs/cli.md, plus the
 // run's message, the labels' classifier version, a table of time series
-// and indices; version 2 adds the run's folder and its last frame.
+// and indices; version 2 adds the run's folder and its last frame;
+// version 3 lets a run be `stopped` (by SIGTERM, with a checkpoint to go
+// on from).
 const char* const migrations[] = {
     R"sql(
 CREATE TABLE studies(id INTEGER PRIMARY KEY, name TEXT UNIQUE, spec TEXT, created TEXT);
@@ -44,6 +46,26 @@ ALTER TABLE runs ADD COLUMN output_dir TEXT;
 CREATE TABLE snapshots(run_id INTEGER REFERENCES runs(id) ON DELETE CASCADE, t REAL, particle INTEGER,
        x REAL, y REAL, vx REAL, vy REAL);
 CREATE INDEX snapshots_by_run ON snapshots(run_id);
+)sql",
+    // Version 3: the status `stopped`. SQLite cannot change a CHECK in
+    // place: the table is built anew and renamed (migrate() turns the
+    // foreign keys off around it, so dropping the old table deletes none of
+    // the rows that refer to it).
+    R"sql(
+CREATE TABLE runs_v3(id INTEGER PRIMARY KEY, study_id INTEGER REFERENCES studies(id),
+     case_key TEXT, orientation TEXT, gas_velocity REAL, loading REAL,
+     particles INTEGER, dt REAL, seed INTEGER, scene TEXT,
+     status TEXT NOT NULL DEFAULT 'pending'
+       CHECK (status IN ('pending', 'running', 'done', 'failed', 'unstable', 'stopped')),
+     wall_seconds REAL, started TEXT, finished TEXT, engine_version TEXT, message TEXT, output_dir TEXT,
+     UNIQUE(study_id, case_key));
+INSERT INTO runs_v3(id, study_id, case_key, orientation, gas_velocity, loading, particles, dt, seed, scene, status,
+                    wall_seconds, started, finished, engine_version, message, output_dir)
+  SELECT id, study_id, case_key, orientation, gas_velocity, loading, particles, dt, seed, scene, status,
+         wall_seconds, started, finished, engine_version, message, output_dir FROM runs;
+DROP TABLE runs;
+ALTER TABLE runs_v3 RENAME TO runs;
+CREATE INDEX runs_by_status ON runs(study_id, status);
 )sql",
 };
 static_assert(sizeof(migrations) / sizeof(migrations[0]) == Database::schema_version_current);
@@ -166,12 +188,22 @@ int Database::schema_version() {
 }
 
 void Database::migrate() {
+  if (schema_version() == schema_version_current) return;
+  // Off outside the transaction (SQLite ignores the pragma inside one), on
+  // again whatever happens.
+  exec("PRAGMA foreign_keys = OFF");
+  struct KeysOn {
+    Database* d;
+    ~KeysOn() { sqlite3_exec(d->db_, "PRAGMA foreign_keys = ON", nullptr, nullptr, nullptr); }
+  } keys_on{this};
   Transaction t(db_);
   const int v = schema_version();
   if (v > schema_version_current)
     throw DatabaseError(path_ + " has schema version " + std::to_string(v) + "; this pneumap knows up to " +
                         std::to_string(schema_version_current));
   for (int k = v; k < schema_version_current; ++k) exec(migrations[k]);
+  Statement check(db_, "PRAGMA foreign_key_check");
+  if (check.step()) throw DatabaseError(path_ + ": the migration left a row that refers to no row");
   exec(("PRAGMA user_version = " + std::to_string(schema_version_current)).c_str());
   t.commit();
 }
@@ -240,7 +272,7 @@ std::optional<ClaimedRun> Database::claim_next(std::int64_t study_id) {
 std::optional<ClaimedRun> Database::claim_next(std::int64_t study_id,
                                                const std::function<double(const std::string&)>& rank) {
   Transaction t(db_);
-  Statement q(db_, "SELECT id, case_key FROM runs WHERE study_id = ?1 AND status = 'pending' ORDER BY id");
+  Statement q(db_, "SELECT id, case_key FROM runs WHERE study_id = ?1 AND status IN ('pending', 'stopped') ORDER BY id");
   q.bind(1, study_id);
   std::optional<ClaimedRun> best;
   double best_rank = 0;
@@ -271,8 +303,8 @@ void Database::release(std::int64_t run_id) {
 }
 
 void Database::finish(std::int64_t run_id, const RunResult& r) {
-  if (r.status != "done" && r.status != "failed" && r.status != "unstable")
-    throw DatabaseError("a finished run is done, failed or unstable, not " + r.status);
+  if (r.status != "done" && r.status != "failed" && r.status != "unstable" && r.status != "stopped")
+    throw DatabaseError("a finished run is done, failed, unstable or stopped, not " + r.status);
   Transaction t(db_);
   Statement(db_, "DELETE FROM metrics WHERE run_id = ?1").bind(1, run_id).run();
   Statement(db_, "DELETE FROM labels WHERE run_id = ?1").bind(1, run_id).run();
@@ -311,6 +343,136 @@ void Database::finish(std::int64_t run_id, const RunResult& r) {
       .bind(6, r.message)
       .run();
   t.commit();
+}
+
+std::vector<std::pair<std::string, std::string>> Database::case_statuses(std::int64_t study_id) {
+  Statement q(db_, "SELECT case_key, status FROM runs WHERE study_id = ?1 ORDER BY id");
+  q.bind(1, study_id);
+  std::vector<std::pair<std::string, std::string>> out;
+  while (q.step()) out.emplace_back(q.text(0), q.text(1));
+  return out;
+}
+
+std::optional<ClaimedRun> Database::claim_case(std::int64_t study_id, const std::string& case_key) {
+  Transaction t(db_);
+  Statement q(db_, "SELECT id, scene FROM runs WHERE study_id = ?1 AND case_key = ?2 AND status IN ('pending', 'stopped')");
+  q.bind(1, study_id).bind(2, case_key);
+  if (!q.step()) return std::nullopt;
+  const ClaimedRun c{q.integer(0), case_key, q.text(1)};
+  Statement(db_, "UPDATE runs SET status = 'running', started = ?2 WHERE id = ?1").bind(1, c.id).bind(2, now_utc()).run();
+  t.commit();
+  return c;
+}
+
+MergeReport Database::merge_shard(const std::string& shard_path, const std::string& output_prefix) {
+  if (!std::filesystem::is_regular_file(shard_path)) throw DatabaseError("no such shard: " + shard_path);
+  Statement(db_, "ATTACH DATABASE ?1 AS shard").bind(1, shard_path).run();
+  struct Detach {
+    sqlite3* db;
+    ~Detach() { sqlite3_exec(db, "DETACH DATABASE shard", nullptr, nullptr, nullptr); }
+  } detach{db_};
+  {
+    Statement v(db_, "PRAGMA shard.user_version");
+    v.step();
+    if (const int sv = static_cast<int>(v.integer(0)); sv != schema_version_current)
+      throw DatabaseError(shard_path + " has schema version " + std::to_string(sv) +
+                          (sv == 0 ? " (it is no pneumap database)" : "") + "; merging needs version " +
+                          std::to_string(schema_version_current) + ", as this pneumap writes");
+  }
+  MergeReport report;
+  std::string spec, created;
+  {
+    Statement q(db_, "SELECT name, spec, created FROM shard.studies ORDER BY id");
+    int n = 0;
+    while (q.step()) {
+      if (++n > 1) throw DatabaseError(shard_path + " holds several studies; a shard holds one");
+      report.study = q.text(0);
+      spec = q.text(1);
+      created = q.text(2);
+    }
+    if (n == 0) return report;
+  }
+  Transaction t(db_);
+  std::int64_t study_id = 0;
+  {
+    Statement q(db_, "SELECT id, spec FROM studies WHERE name = ?1");
+    q.bind(1, report.study);
+    if (q.step()) {
+      if (q.text(1) != spec)
+        throw DatabaseError(shard_path + " is of another study: its study '" + report.study + "' has another spec than " +
+                            path_ + "'s (the study file was changed between them)");
+      study_id = q.integer(0);
+    } else {
+      Statement(db_, "INSERT INTO studies(name, spec, created) VALUES(?1, ?2, ?3)")
+          .bind(1, report.study).bind(2, spec).bind(3, created).run();
+      study_id = sqlite3_last_insert_rowid(db_);
+    }
+  }
+  Statement runs(db_,
+                 "SELECT id, case_key, orientation, gas_velocity, loading, particles, dt, seed, scene, status, "
+                 "wall_seconds, started, finished, engine_version, message, output_dir FROM shard.runs "
+                 "WHERE status IN ('done', 'failed', 'unstable', 'stopped') ORDER BY id");
+  while (runs.step()) {
+    const std::int64_t shard_id = runs.integer(0);
+    const std::string key = runs.text(1), status = runs.text(9), finished = runs.text(12);
+    const double wall = sqlite3_column_double(runs.raw(), 10);
+    std::int64_t id = 0;
+    {
+      Statement here(db_, "SELECT id, status, finished, wall_seconds FROM runs WHERE study_id = ?1 AND case_key = ?2");
+      here.bind(1, study_id).bind(2, key);
+      if (here.step()) {
+        id = here.integer(0);
+        const std::string st = here.text(1), fin = here.text(2);
+        if (st == status && fin == finished && sqlite3_column_double(here.raw(), 3) == wall) {
+          ++report.unchanged;
+          continue;
+        }
+        const bool recorded = st == "done" || st == "failed" || st == "unstable" || st == "stopped";
+        if (recorded && fin > finished) {  // ISO 8601 UTC times order as text
+          ++report.kept_newer;
+          continue;
+        }
+      }
+    }
+    const std::string out_dir = runs.text(15);
+    const std::string dir = out_dir.empty() ? out_dir : output_prefix.empty() ? out_dir : output_prefix + "/" + out_dir;
+    if (id == 0) {
+      Statement(db_, "INSERT INTO runs(study_id, case_key) VALUES(?1, ?2)").bind(1, study_id).bind(2, key).run();
+      id = sqlite3_last_insert_rowid(db_);
+    }
+    Statement up(db_,
+                 "UPDATE runs SET (orientation, gas_velocity, loading, particles, dt, seed, scene, status, wall_seconds, "
+                 "started, finished, engine_version, message, output_dir) = (SELECT orientation, gas_velocity, loading, "
+                 "particles, dt, seed, scene, status, wall_seconds, started, finished, engine_version, message, ?3 "
+                 "FROM shard.runs WHERE id = ?2) WHERE id = ?1");
+    up.bind(1, id).bind(2, shard_id);
+    if (dir.empty()) sqlite3_bind_null(up.raw(), 3);
+    else up.bind(3, dir);
+    up.run();
+    for (const char* table : {"metrics", "labels", "series", "snapshots"})
+      Statement(db_, (std::string("DELETE FROM ") + table + " WHERE run_id = ?1").c_str()).bind(1, id).run();
+    Statement(db_, "INSERT INTO labels(run_id, classifier, regime, confidence, classifier_version) "
+                   "SELECT ?1, classifier, regime, confidence, classifier_version FROM shard.labels WHERE run_id = ?2 "
+                   "ORDER BY rowid")
+        .bind(1, id).bind(2, shard_id).run();
+    Statement(db_, "INSERT INTO metrics(run_id, name, value) SELECT ?1, name, value FROM shard.metrics "
+                   "WHERE run_id = ?2 ORDER BY rowid")
+        .bind(1, id).bind(2, shard_id).run();
+    Statement(db_, "INSERT INTO series(run_id, name, t, value) SELECT ?1, name, t, value FROM shard.series "
+                   "WHERE run_id = ?2 ORDER BY rowid")
+        .bind(1, id).bind(2, shard_id).run();
+    Statement(db_, "INSERT INTO snapshots(run_id, t, particle, x, y, vx, vy) SELECT ?1, t, particle, x, y, vx, vy "
+                   "FROM shard.snapshots WHERE run_id = ?2 ORDER BY rowid")
+        .bind(1, id).bind(2, shard_id).run();
+    // The case's expected labels travel with it.
+    Statement(db_, "DELETE FROM expected WHERE study_id = ?1 AND case_key = ?2").bind(1, study_id).bind(2, key).run();
+    Statement(db_, "INSERT INTO expected(study_id, case_key, regime, source) SELECT ?1, case_key, regime, source "
+                   "FROM shard.expected WHERE case_key = ?2")
+        .bind(1, study_id).bind(2, key).run();
+    ++report.merged;
+  }
+  t.commit();
+  return report;
 }
 
 std::vector<std::pair<std::string, int>> Database::status_counts(std::int64_t study_id) {

@@ -106,6 +106,14 @@ struct QueryResult {
   std::vector<std::vector<bool>> numeric;  // per cell: an INTEGER or REAL value
 };
 
+// What merging one shard did (Database::merge_shard).
+struct MergeReport {
+  std::string study;     // the shard's study ("" for a shard with none)
+  int merged = 0;        // runs copied in (new, or newer than what was there)
+  int unchanged = 0;     // runs already there as the shard has them
+  int kept_newer = 0;    // runs the database holds from a later finish
+};
+
 class Database {
  public:
   enum class Mode { read_write, read_only };
@@ -116,7 +124,7 @@ class Database {
   Database(const Database&) = delete;
   Database& operator=(const Database&) = delete;
 
-  static constexpr int schema_version_current = 2;
+  static constexpr int schema_version_current = 3;
   int schema_version();
 
   std::int64_t ensure_study(const std::string& name, const std::string& spec);
@@ -138,6 +146,22 @@ class Database {
   void finish(std::int64_t run_id, const RunResult& result);
   // (case key, stored scene) of the study's runs that have finished.
   std::vector<std::pair<std::string, std::string>> finished_scenes(std::int64_t study_id);
+  // The status of each of the study's cases, by case key.
+  std::vector<std::pair<std::string, std::string>> case_statuses(std::int64_t study_id);
+  // Takes the case with this key if it is pending or stopped and marks it
+  // running; nullopt when it is recorded, running elsewhere or absent.
+  std::optional<ClaimedRun> claim_case(std::int64_t study_id, const std::string& case_key);
+
+  // Copies a result shard's finished runs (done, failed, unstable, stopped)
+  // into this database, with their labels, metrics, series and snapshots,
+  // in one transaction. Idempotent: a run already here as the shard has it
+  // is left alone, and so is one that finished here later. Refuses a shard
+  // of another schema version, one holding several studies, and one whose
+  // study has the name of a study here but another spec. output_prefix is
+  // put before each copied run's folder (the shard's folder seen from this
+  // database's).
+  MergeReport merge_shard(const std::string& shard_path, const std::string& output_prefix);
+
   // Number of runs of a study in each status.
   std::vector<std::pair<std::string, int>> status_counts(std::int64_t study_id);
 

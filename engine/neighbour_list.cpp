@@ -213,6 +213,16 @@ void NeighbourList::build_incoming() {
     }
 }
 
+void NeighbourList::checkpoint(StateArchive& a) {
+  a.section("neighbours");
+  a.io(first), a.io(partner), a.io(history), a.io(normal_force), a.io(wall_candidates);
+  a.io(x_built_), a.io(y_built_), a.io(rebuilds_);
+  if (a.loading()) {
+    pair_forces.list = -1;  // the threaded loop plans this list again
+    if (threads_ > 1 && !first.empty()) build_incoming();
+  }
+}
+
 void NeighbourList::rebuild(Particles& p) {
   save_history(p);
   sort_into_cells(p);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "particles.hpp"
+#include "state_archive.hpp"
 
 namespace pneumap {
 
@@ -28,6 +29,11 @@ class NeighbourList {
 
   void rebuild(Particles& p);
   bool needs_rebuild(const Particles& p) const;
+
+  // The list as built (pairs, their history, the wall candidates, the
+  // positions it was built at, the rebuild count), for a checkpoint.
+  // configure() comes first; the threads' lists are made anew on reading.
+  void checkpoint(StateArchive& a);
 
   std::size_t pair_count() const { return partner.size(); }
   long rebuilds() const { return rebuilds_; }

@@ -145,6 +145,9 @@ struct OutputParams {
   bool frames = true;
   bool gas = true;
   bool vtk = false;
+  // s of simulated time between checkpoints (study/run/checkpoint_file.hpp);
+  // 0: one only when the run is stopped (SIGTERM, Ctrl-C).
+  double checkpoint = 0;
 };
 
 struct SceneParams {

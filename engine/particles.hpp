@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "state_archive.hpp"
+
 namespace pneumap {
 
 // A wall element's inclination while a particle touches no wall there
@@ -61,6 +63,13 @@ struct Particles {
   std::vector<std::int32_t> id;
 
   std::size_t size() const { return x.size(); }
+
+  // Every array, in slot order, for a checkpoint.
+  void checkpoint(StateArchive& a) {
+    a.section("particles");
+    for (auto* v : arrays()) a.io(*v);
+    a.io(id);
+  }
 
   void resize(std::size_t n) {
     for (auto* a : arrays()) a->assign(is_gas_array(a) || is_rough_array(a) || is_lift_array(a) ? 0 : n, 0.0);

@@ -130,6 +130,43 @@ void Simulation::configure_ends(bool periodic) {
   neighbours_.rebuild(p_);
 }
 
+void Simulation::checkpoint(StateArchive& a) {
+  a.section("simulation");
+  std::uint64_t n = p_.size();
+  a.io(n);
+  if (a.loading() && n != p_.size())
+    throw CheckpointError("the checkpoint holds " + std::to_string(n) + " particles, the scene " +
+                          std::to_string(p_.size()));
+  a.io(steps_);
+  bool periodic = periodic_, gas_on = gas_on_;
+  a.io(periodic), a.io(gas_on);
+  if (a.loading()) {
+    gas_on_ = gas_on;
+    if (periodic != periodic_) configure_ends(periodic);  // builds the plan; the list is read below
+    else build_plan();
+  }
+  a.io(ran_);
+  a.io(watch_.max_overlap_ratio), a.io(watch_.sliding_contact_steps), a.io(watch_.wall_impulse[0]);
+  a.io(watch_.wall_impulse[1]), a.io(watch_.unstable), a.io(watch_.reason), a.io(watch_.unstable_time);
+  a.io(fluid_substeps_), a.io(gas_speed_), a.io(gas_speed_before_), a.io(steps_since_fluid_);
+  GasWatch& g = gas_watch_;
+  a.io(g.fluid_steps), a.io(g.simple_iterations), a.io(g.max_simple_iterations), a.io(g.roundoff_steps);
+  a.io(g.max_mass_residual), a.io(g.max_momentum_residual), a.io(g.max_continuity_ratio), a.io(g.max_cfl);
+  a.io(g.wall_seconds), a.io(g.pressure_drop_integral), a.io(g.pressure_drop_square_integral), a.io(g.fluid_time);
+  a.io(g.min_fluid_dt), a.io(g.max_fluid_dt);
+  p_.checkpoint(a);
+  neighbours_.checkpoint(a);
+  bool has_gas = gas_ != nullptr;
+  a.io(has_gas);
+  if (a.loading() && has_gas != (gas_ != nullptr))
+    throw CheckpointError(std::string("the checkpoint was written for a scene ") + (has_gas ? "with" : "without") +
+                          " gas");
+  if (gas_) {
+    gas_->checkpoint(a);
+    coupling_->checkpoint(a);
+  }
+}
+
 void Simulation::set_threads(int n) {
   threads_ = std::max(1, n);
   contact_.threads = threads_;

@@ -95,6 +95,15 @@ class Simulation {
   bool advance_to(double t_end);
   void step();
 
+  // The whole state between two steps, for a checkpoint
+  // (engine/state_archive.hpp): the step count, which stages are on, the
+  // watches, the particles with their integrator state and contact
+  // history, the neighbour list, the gas and the coupling. A Simulation
+  // built from the same scene and restored from it steps on exactly as the
+  // one that wrote it. The wall roughness's draws need no state: they are
+  // a hash of (seed, particle, wall, step).
+  void checkpoint(StateArchive& a);
+
   // Runs each step's loops on n OpenMP threads (sim --threads; default 1).
   // Every sum is added in the one-thread order, so a run is the same to the
   // bit on any n.

@@ -10,3 +10,8 @@ target_compile_definitions(pneumap_tests PRIVATE
   PNEUMAP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(pneumap_tests pneumap)
 gtest_discover_tests(pneumap_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# A real single-node Slurm cluster on this machine (tests/slurm/): needs
+# root; exit 77 (skipped) where its daemons cannot start.
+add_test(NAME SlurmCluster COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_cluster_test.sh $<TARGET_FILE:pneumap>)
+set_tests_properties(SlurmCluster PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200)

@@ -16,11 +16,14 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <csignal>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "db/database.hpp"
 #include "temp_folder.hpp"
 
 namespace pneumap::test {
@@ -230,6 +233,43 @@ inline double number_of(const Json& obj, std::string_view key) {
     return 0;
   }
   return v->number;
+}
+
+// ---------------------------------------------------------------------------
+// Runs in the background
+
+// Waits (up to 10 s) until the process is gone.
+inline void wait_until_gone(int pid) {
+  for (int k = 0; k < 1000 && ::kill(pid, 0) == 0; ++k) ::usleep(10000);
+}
+
+// Starts `pneumap ARGS` in the background in `dir` (output to `log`);
+// returns its pid, 0 if it could not be started.
+inline int start_in_background(const TempDir& dir, const std::string& args, const std::string& log) {
+  const std::string cmd = fmt::format("cd {} && exec {} {} >{} 2>&1 </dev/null & echo $!", shell_quote(dir.path().string()),
+                                      shell_quote(PNEUMAP_BINARY), args, shell_quote(log));
+  std::FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return 0;
+  int pid = 0;
+  if (std::fscanf(p, "%d", &pid) != 1) pid = 0;
+  ::pclose(p);
+  return pid;
+}
+
+// Polls the database until at least `want` runs have `status` (or about
+// `seconds` pass); returns the last count seen.
+inline int wait_for_runs(const std::string& db_path, const std::string& status, int want, double seconds) {
+  int seen = 0;
+  for (int k = 0; k < seconds / 0.025 && seen < want; ++k) {
+    ::usleep(25000);
+    if (!fs::exists(db_path)) continue;
+    try {
+      pneumap::Database db(db_path, pneumap::Database::Mode::read_only);
+      seen = std::stoi(*db.query("SELECT COUNT(*) FROM runs WHERE status = '" + status + "'").rows.at(0).at(0));
+    } catch (const std::exception&) {
+    }
+  }
+  return seen;
 }
 
 }  // namespace pneumap::test

@@ -493,39 +493,6 @@ TEST(Cli, QueryReadsAndCannotWrite) {
 
 // A sweep started in the background by the shell is not this process's
 // child, so waitpid cannot wait for it: poll until it is gone.
-void wait_until_gone(int pid) {
-  for (int k = 0; k < 1000 && ::kill(pid, 0) == 0; ++k) ::usleep(10000);
-}
-
-// Starts `pneumap ARGS` in the background in `dir` (output to `log`);
-// returns its pid, 0 if it could not be started.
-int start_in_background(const TempDir& dir, const std::string& args, const std::string& log) {
-  const std::string cmd = fmt::format("cd {} && exec {} {} >{} 2>&1 </dev/null & echo $!", shell_quote(dir.path().string()),
-                                      shell_quote(PNEUMAP_BINARY), args, shell_quote(log));
-  std::FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return 0;
-  int pid = 0;
-  if (std::fscanf(p, "%d", &pid) != 1) pid = 0;
-  ::pclose(p);
-  return pid;
-}
-
-// Polls the database until at least `want` runs have `status` (or about
-// `seconds` pass); returns the last count seen.
-int wait_for_runs(const std::string& db_path, const std::string& status, int want, double seconds) {
-  int seen = 0;
-  for (int k = 0; k < seconds / 0.025 && seen < want; ++k) {
-    ::usleep(25000);
-    if (!fs::exists(db_path)) continue;
-    try {
-      pneumap::Database db(db_path, pneumap::Database::Mode::read_only);
-      seen = std::stoi(*db.query("SELECT COUNT(*) FROM runs WHERE status = '" + status + "'").rows.at(0).at(0));
-    } catch (const std::exception&) {
-    }
-  }
-  return seen;
-}
-
 // `pneumap run`: a sweep runs every case once, a second start skips them.
 TEST(Cli, RunRecordsEveryCaseAndResumes) {
   TempDir dir;

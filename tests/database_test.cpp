@@ -123,14 +123,18 @@ TEST_F(DatabaseTest, VersionOneDatabaseIsMigrated) {
     sqlite3* raw = nullptr;
     ASSERT_EQ(sqlite3_open(path_.c_str(), &raw), SQLITE_OK);
     ASSERT_EQ(sqlite3_exec(raw,
-                           "CREATE TABLE runs(id INTEGER PRIMARY KEY, case_key TEXT); "
+                           // the runs table as version 1 wrote it (docs/cli.md's columns and the message)
+                           "CREATE TABLE runs(id INTEGER PRIMARY KEY, study_id INTEGER, case_key TEXT, "
+                           "orientation TEXT, gas_velocity REAL, loading REAL, particles INTEGER, dt REAL, "
+                           "seed INTEGER, scene TEXT, status TEXT NOT NULL DEFAULT 'pending', wall_seconds REAL, "
+                           "started TEXT, finished TEXT, engine_version TEXT, message TEXT); "
                            "INSERT INTO runs(case_key) VALUES('old'); PRAGMA user_version = 1;",
                            nullptr, nullptr, nullptr),
               SQLITE_OK);
     sqlite3_close(raw);
   }
   Database db(path_, Database::Mode::read_write);
-  EXPECT_EQ(db.schema_version(), 2);
+  EXPECT_EQ(db.schema_version(), Database::schema_version_current);
   const QueryResult r = db.query("SELECT case_key, output_dir FROM runs");
   ASSERT_EQ(r.rows.size(), 1u);
   EXPECT_EQ(*r.rows[0][0], "old");
@@ -149,6 +153,90 @@ TEST_F(DatabaseTest, ReadOnlyCannotChangeTheDatabase) {
   EXPECT_THROW(ro.query("DROP TABLE runs"), DatabaseError);
   EXPECT_EQ(ro.query("SELECT COUNT(*) FROM runs").rows[0][0], "1");
   EXPECT_THROW(Database((dir_ / "none.sqlite").string(), Database::Mode::read_only), DatabaseError);
+}
+
+}  // namespace
+}  // namespace pneumap
+
+namespace pneumap {
+namespace {
+
+// Version 3 lets a run be `stopped`. A database of version 2 (whose runs
+// table refuses that status) is migrated on opening: its runs and what
+// refers to them kept, the foreign keys still holding.
+TEST_F(DatabaseTest, MigratesAVersionTwoDatabaseToAllowStoppedRuns) {
+  std::int64_t study = 0;
+  {
+    Database db(path_, Database::Mode::read_write);
+    study = db.ensure_study("old", "spec");
+  }
+  {  // the runs table as version 2 had it, with a run and its label
+    sqlite3* raw = nullptr;
+    ASSERT_EQ(sqlite3_open(path_.c_str(), &raw), SQLITE_OK);
+    const char* v2 = R"sql(
+PRAGMA foreign_keys = OFF;
+DROP TABLE runs;
+CREATE TABLE runs(id INTEGER PRIMARY KEY, study_id INTEGER REFERENCES studies(id),
+     case_key TEXT, orientation TEXT, gas_velocity REAL, loading REAL, particles INTEGER, dt REAL, seed INTEGER,
+     scene TEXT, status TEXT NOT NULL DEFAULT 'pending'
+       CHECK (status IN ('pending', 'running', 'done', 'failed', 'unstable')),
+     wall_seconds REAL, started TEXT, finished TEXT, engine_version TEXT, message TEXT, output_dir TEXT,
+     UNIQUE(study_id, case_key));
+INSERT INTO runs(id, study_id, case_key, status, wall_seconds) VALUES(7, 1, 'seed=1', 'done', 12.5);
+INSERT INTO labels(run_id, classifier, regime, confidence) VALUES(7, 'c', 'slug', 0.9);
+PRAGMA user_version = 2;
+)sql";
+    ASSERT_EQ(sqlite3_exec(raw, v2, nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(raw);
+    EXPECT_NE(sqlite3_exec(raw, "UPDATE runs SET status = 'stopped'", nullptr, nullptr, nullptr), SQLITE_OK)
+        << "version 2 took a stopped run";
+    sqlite3_close(raw);
+  }
+  Database db(path_, Database::Mode::read_write);
+  EXPECT_EQ(db.schema_version(), 3);
+  EXPECT_EQ(*db.query("SELECT case_key || ' ' || status || ' ' || wall_seconds FROM runs").rows.at(0).at(0),
+            "seed=1 done 12.5");
+  EXPECT_EQ(*db.query("SELECT regime FROM labels WHERE run_id = 7").rows.at(0).at(0), "slug");
+  db.add_pending_runs(study, rows(1));
+  const auto claimed = db.claim_next(study);
+  ASSERT_TRUE(claimed);
+  RunResult stopped;
+  stopped.status = "stopped";
+  stopped.wall_seconds = 3;
+  db.finish(claimed->id, stopped);
+  EXPECT_EQ(*db.query("SELECT status FROM runs WHERE id = " + std::to_string(claimed->id)).rows.at(0).at(0), "stopped");
+  // A stopped case is claimed again (it goes on from its checkpoint).
+  const auto again = db.claim_next(study);
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->id, claimed->id);
+  // The labels still refer to runs: deleting the run deletes its label.
+  db.query("DELETE FROM runs WHERE id = 7");
+  EXPECT_EQ(*db.query("SELECT COUNT(*) FROM labels").rows.at(0).at(0), "0");
+}
+
+}  // namespace
+}  // namespace pneumap
+
+namespace pneumap {
+namespace {
+
+// A shard is merged only at this pneumap's schema version: one of another
+// (an older pneumap's, before it is opened by this one) is refused, and
+// nothing of it is written.
+TEST_F(DatabaseTest, MergeRefusesAShardOfAnotherSchemaVersion) {
+  const std::string shard = (dir_ / "shard.sqlite").string();
+  {
+    Database s(shard, Database::Mode::read_write);
+    s.add_pending_runs(s.ensure_study("sweep", "spec"), rows(1));
+    s.query("PRAGMA user_version = 2");
+  }
+  Database db(path_, Database::Mode::read_write);
+  try {
+    db.merge_shard(shard, "");
+    FAIL() << "merged a shard of schema version 2";
+  } catch (const DatabaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("schema version 2"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(*db.query("SELECT COUNT(*) FROM studies").rows.at(0).at(0), "0");
 }
 
 }  // namespace

@@ -79,6 +79,13 @@ class Coupling {
   // OpenMP threads; the scatters into cells stay on one, in order.
   void set_threads(int n) { threads_ = n; }
 
+  // The porosity, pressure-gradient and vorticity fields of the last fluid
+  // step, for a checkpoint.
+  void checkpoint(StateArchive& a) {
+    a.section("coupling");
+    a.io(solid_volume_), a.io(porosity_), a.io(cell_gradient_x_), a.io(cell_gradient_y_), a.io(corner_vorticity_);
+  }
+
   int cell_of(double x, double y) const { return cell_holding(grid_, x, y); }
   std::string_view drag_law_name() const { return pneumap::drag_law_name(params_.drag); }
   std::string_view porosity_kernel_name() const { return pneumap::porosity_kernel_name(params_.porosity); }

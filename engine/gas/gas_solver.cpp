@@ -195,6 +195,26 @@ GasSolver::~GasSolver() = default;
 GasSolver::GasSolver(GasSolver&&) noexcept = default;
 GasSolver& GasSolver::operator=(GasSolver&&) noexcept = default;
 
+void GasSolver::checkpoint(StateArchive& a) {
+  a.section("gas");
+  a.io(u), a.io(v), a.io(p), a.io(porosity), a.io(drag_x), a.io(drag_y), a.io(drag_coefficient);
+  a.io(porosity_old_), a.io(u_old_), a.io(v_old_), a.io(have_porosity_old_), a.io(last_dt_);
+  a.io(last_mass_imbalance_), a.io(inlet_fraction_);
+  Work& w = *work_;
+  for (auto* f : {&w.eps_u, &w.eps_v, &w.eps_u_old, &w.eps_v_old, &w.flux_u, &w.flux_v, &w.arm_u, &w.arm_v, &w.d_u,
+                  &w.d_v, &w.p_outlet, &w.mass_source, &w.p_corr, &w.u_prev, &w.v_prev, &w.p_prev, &w.du, &w.dv})
+    a.io(*f);
+  for (FivePointSystem* m : {&w.still_u, &w.still_v, &w.mom_u, &w.mom_v, &w.kept_u, &w.kept_v}) {
+    a.io(m->ni), a.io(m->nj);
+    for (auto* c : {&m->aP, &m->aE, &m->aW, &m->aN, &m->aS, &m->b}) a.io(*c);
+  }
+  a.io(w.have_history), a.io(w.last_cfl), a.io(w.extrapolation_won), a.io(w.steps_to_review);
+  a.io(w.factorised), a.io(w.factorisations), a.io(w.unextrapolated_starts), a.io(w.predicted_starts);
+  PressureCorrection& pc = w.pressure;
+  a.io(pc.a_east), a.io(pc.a_north), a.io(pc.a_fixed), a.io(pc.pinned);
+  if (a.loading() && w.factorised) pc.factorize();
+}
+
 void GasSolver::start_uniform() {
   const double U = settings_.boundary == GasBoundary::pipe ? inlet_velocity_now() : 0.0;
   std::fill(u.begin(), u.end(), U);

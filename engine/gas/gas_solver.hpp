@@ -31,6 +31,8 @@
 #include <memory>
 #include <vector>
 
+#include "engine/state_archive.hpp"
+
 namespace pneumap {
 
 struct GasGrid {
@@ -162,6 +164,11 @@ class GasSolver {
   // Uniform flow u = inlet velocity, v = 0, hydrostatic-free p = 0: the
   // state at gas.start.
   void start_uniform();
+
+  // The fields, the last step's fields and equations, the start's and the
+  // pressure correction's state, for a checkpoint. Reading factorises the
+  // kept couplings again (the same arithmetic as when they were kept).
+  void checkpoint(StateArchive& a);
 
   // The inlet blows at this fraction of settings().inlet_velocity from the
   // next step on (gas.ramp; 1 unless set). The residuals stay scaled by

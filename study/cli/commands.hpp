@@ -21,5 +21,6 @@ void add_run(CLI::App& app, Action& action);
 void add_classify(CLI::App& app, Action& action);
 void add_report(CLI::App& app, Action& action);
 void add_query(CLI::App& app, Action& action);
+void add_db(CLI::App& app, Action& action);
 
 }  // namespace pneumap::cli

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   add_classify(app, action);
   add_report(app, action);
   add_query(app, action);
+  add_db(app, action);
 
   try {
     app.parse(argc, argv);

@@ -30,7 +30,7 @@ const KeyList gas_keys = {"density", "viscosity", "velocity", "start", "ramp", "
 const KeyList time_keys = {"duration",   "dt",         "steps_per_collision", "run_above_critical_dt",
                             "fluid_dt",   "fluid_cfl",  "integrator",          "contact_onset",
                             "dashpot_velocity"};
-const KeyList output_keys = {"every", "frames", "gas", "vtk"};
+const KeyList output_keys = {"every", "frames", "gas", "vtk", "checkpoint"};
 
 // The blocks of the root and the keys each may hold, for scene_file_keys():
 // the tables above, so a key added to one is listed without more work.
@@ -257,6 +257,7 @@ void SceneReader::read_output(const Section& output, SceneParams& s) {
   read(output, "frames", s.output.frames);
   read(output, "gas", s.output.gas);
   read(output, "vtk", s.output.vtk);
+  read(output, "checkpoint", s.output.checkpoint, Range::non_negative);
 }
 
 }  // namespace pneumap

@@ -14,6 +14,22 @@ CsvFile::CsvFile(const std::string& path, const char* header) : path_(path) {
   std::fputc('\n', f_);
 }
 
+CsvFile::CsvFile(const std::string& path, std::int64_t size) : path_(path) {
+  std::error_code ec;
+  const auto have = std::filesystem::file_size(path, ec);
+  if (ec || static_cast<std::int64_t>(have) < size)
+    throw std::runtime_error("cannot go on with " + path + ": it holds " + (ec ? std::string("nothing") :
+                             std::to_string(have) + " bytes") + ", the checkpoint " + std::to_string(size));
+  std::filesystem::resize_file(path, static_cast<std::uintmax_t>(size));
+  f_ = std::fopen(path.c_str(), "a");
+  if (!f_ || std::fseek(f_, 0, SEEK_END) != 0) throw std::runtime_error("cannot write " + path);
+}
+
+std::int64_t CsvFile::size() {
+  std::fflush(f_);
+  return static_cast<std::int64_t>(std::ftell(f_));
+}
+
 CsvFile::~CsvFile() {
   if (f_) std::fclose(f_);
 }
@@ -47,6 +63,16 @@ void GasCsvWriter::write(double t, const GasSolver& gas, const std::vector<doubl
 
 VtkWriter::VtkWriter(const std::string& dir, double radius) : dir_(dir), radius_(radius) {
   std::filesystem::create_directories(std::filesystem::path(dir) / "vtk");
+}
+
+void VtkWriter::checkpoint(StateArchive& a) {
+  a.section("vtk");
+  for (auto* list : {&frames_, &gas_frames_}) {
+    std::uint64_t n = list->size();
+    a.io(n);
+    if (a.loading()) list->resize(n);
+    for (auto& [t, name] : *list) a.io(t), a.io(name);
+  }
 }
 
 VtkWriter::~VtkWriter() {

@@ -2,6 +2,7 @@
 // Recorded frames: frames.csv (docs/cli.md) and ParaView files (one
 // XML PolyData .vtp per frame and a .pvd collection with their times).
 
+#include <cstdint>
 #include <cstdio>
 #include <fmt/format.h>
 #include <string>
@@ -16,11 +17,16 @@ namespace pneumap {
 class CsvFile {
  public:
   CsvFile(const std::string& path, const char* header);
+  // Goes on with a file written before (a restart): cut back to `size`
+  // bytes, what it held at the checkpoint, and appended to from there.
+  CsvFile(const std::string& path, std::int64_t size);
   ~CsvFile();
   CsvFile(const CsvFile&) = delete;
   CsvFile& operator=(const CsvFile&) = delete;
   void write(const fmt::memory_buffer& rows);
   void flush();
+  // Bytes written so far (flushed first).
+  std::int64_t size();
 
  private:
   std::FILE* f_ = nullptr;
@@ -31,8 +37,10 @@ class CsvFile {
 class FramesCsvWriter {
  public:
   explicit FramesCsvWriter(const std::string& path) : file_(path, "t,id,x,y,vx,vy,omega") {}
+  FramesCsvWriter(const std::string& path, std::int64_t size) : file_(path, size) {}
   void write(double t, const std::vector<ParticleView>& particles);
   void flush() { file_.flush(); }
+  std::int64_t size() { return file_.size(); }
 
  private:
   CsvFile file_;
@@ -43,8 +51,10 @@ class FramesCsvWriter {
 class GasCsvWriter {
  public:
   explicit GasCsvWriter(const std::string& path) : file_(path, "t,i,j,x,y,u,v,p,eps") {}
+  GasCsvWriter(const std::string& path, std::int64_t size) : file_(path, size) {}
   void write(double t, const GasSolver& gas, const std::vector<double>& porosity);
   void flush() { file_.flush(); }
+  std::int64_t size() { return file_.size(); }
 
  private:
   CsvFile file_;
@@ -60,6 +70,9 @@ class VtkWriter {
   // data velocity, p and eps.
   void write_gas(double t, const GasSolver& gas, const std::vector<double>& porosity);
   void finish();  // writes the .pvd collections; called by the destructor too
+  // The frames written so far, for a checkpoint (the .vtp and .vti files
+  // are on disk; a restart writes the next ones and the collections).
+  void checkpoint(StateArchive& a);
 
  private:
   std::string dir_;

@@ -38,6 +38,13 @@ class ImpactProbe {
   // "restitution" and "contact_duration" (s) of the first impact, once it
   // is over; "impulse_ratio" too when it was oblique.
   std::vector<std::pair<std::string, double>> metrics() const;
+  // What it has seen so far, for a checkpoint.
+  void checkpoint(StateArchive& a) {
+    a.section("impact probe");
+    a.io(last_.gap), a.io(last_.nx), a.io(last_.ny), a.io(last_.approach), a.io(last_.tangential);
+    a.io(t_last_), a.io(t_touch_), a.io(t_release_), a.io(approach_speed_), a.io(separation_speed_);
+    a.io(tangential_before_), a.io(tangential_after_), a.io(awaiting_separation_), a.io(steps_since_release_);
+  }
 
  private:
   struct Contact {

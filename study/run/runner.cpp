@@ -10,14 +10,18 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <sched.h>
 #include <thread>
 #include <unistd.h>
+
+#include <fmt/format.h>
 #include <vector>
 
 #include "db/database.hpp"
 #include "engine/initial.hpp"
 #include "pneumap/version.hpp"
 #include "study/run/case_cost.hpp"
+#include "study/run/checkpoint_file.hpp"
 #include "study/run/classify_frames.hpp"
 #include "study/run/sim_run.hpp"
 
@@ -30,16 +34,6 @@ std::string scene_text(const YAML::Node& scene) {
   YAML::Emitter out;
   out << scene;
   return out.c_str();
-}
-
-// A case key as a folder name: path separators and other odd characters
-// become '_' ("gas.velocity=10;seed=1" stays readable).
-std::string folder_of(const std::string& key) {
-  std::string f = key.empty() ? "base" : key;
-  for (char& c : f)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '=' || c == '-' || c == '_' || c == ';'))
-      c = '_';
-  return f;
 }
 
 RunRow row_of(const StudyCase& c) {
@@ -91,7 +85,50 @@ void add_classification(const Classification& c, RunResult& result) {
     if (std::isfinite(p.value)) result.series.push_back({p.name, p.t, p.value});
 }
 
+// Whether the case goes on from the checkpoint in its folder: one written
+// by this build for this scene. A checkpoint that cannot be used is
+// removed (the case starts again at t = 0 and will write its own).
+bool usable_checkpoint(const std::string& dir, const std::string& scene) {
+  if (!has_checkpoint(dir)) return false;
+  try {
+    if (checkpoint_mismatch(read_checkpoint_info(dir), scene).empty()) return true;
+  } catch (const CheckpointError&) {
+  }
+  remove_checkpoint(dir);
+  return false;
+}
+
 }  // namespace
+
+int usable_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+std::string folder_of(const std::string& key) {
+  std::string f = key.empty() ? "base" : key;
+  for (char& c : f)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '=' || c == '-' || c == '_' || c == ';'))
+      c = '_';
+  return f;
+}
+
+std::string scene_text_of(const StudyCase& c) { return scene_text(c.scene_yaml); }
+
+std::int64_t record_study(Database& db, const Study& study, const std::string& only_case) {
+  const std::int64_t study_id = db.ensure_study(study.name, study.spec);
+  std::vector<RunRow> rows;
+  for (const StudyCase& c : study.cases)
+    if (only_case.empty() || c.key == only_case) rows.push_back(row_of(c));
+  if (rows.empty()) throw std::invalid_argument("the study has no case " + only_case);
+  db.add_pending_runs(study_id, rows);
+  std::vector<ExpectedRow> expected = expected_of(study);
+  if (!only_case.empty()) std::erase_if(expected, [&](const ExpectedRow& e) { return e.case_key != only_case; });
+  db.set_expected(study_id, expected);
+  return study_id;
+}
 
 RunSummary run_study(const Study& study, const RunOptions& opt) {
   RunSummary summary;
@@ -102,14 +139,10 @@ RunSummary run_study(const Study& study, const RunOptions& opt) {
   std::int64_t study_id = 0;
   {
     Database db(summary.db_path, Database::Mode::read_write);
-    study_id = db.ensure_study(study.name, study.spec);
-    std::vector<RunRow> rows;
-    for (const StudyCase& c : study.cases) rows.push_back(row_of(c));
-    db.add_pending_runs(study_id, rows);
-    db.set_expected(study_id, expected_of(study));
+    study_id = record_study(db, study, opt.only_case);
     db.reset_running(study_id);
     std::map<std::string, std::string> now;
-    for (const RunRow& r : rows) now[r.case_key] = r.scene;
+    for (const StudyCase& c : study.cases) now[c.key] = scene_text_of(c);
     for (const auto& [key, scene] : db.finished_scenes(study_id))
       if (const auto it = now.find(key); it != now.end() && it->second != scene) summary.changed.push_back(key);
     if (!summary.changed.empty())  // said at the start, quiet or not: results may not be what the file says
@@ -131,8 +164,9 @@ RunSummary run_study(const Study& study, const RunOptions& opt) {
     const auto it = cost.find(key);
     return it == cost.end() ? 0.0 : it->second;
   };
-  const int total = static_cast<int>(study.cases.size());
-  const int jobs = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
+  const int total = opt.only_case.empty() ? static_cast<int>(study.cases.size()) : 1;
+  const int cores = opt.jobs > 0 ? opt.jobs : usable_cores();
+  const int jobs = opt.only_case.empty() ? cores : 1;
   const bool terminal = !opt.quiet && isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
   std::mutex lock;  // guards summary and the progress output
@@ -156,8 +190,12 @@ RunSummary run_study(const Study& study, const RunOptions& opt) {
 
   auto work = [&] {
     Database db(summary.db_path, Database::Mode::read_write);
-    while (!(opt.cancel && opt.cancel->load())) {
-      const std::optional<ClaimedRun> run = db.claim_next(study_id, rank);
+    bool claimed_once = false;
+    while (!(opt.stop && opt.stop->load())) {
+      if (!opt.only_case.empty() && claimed_once) return;
+      claimed_once = true;
+      const std::optional<ClaimedRun> run =
+          opt.only_case.empty() ? db.claim_next(study_id, rank) : db.claim_case(study_id, opt.only_case);
       if (!run) return;
       const auto it = by_key.find(run->case_key);
       RunResult result;
@@ -174,7 +212,9 @@ RunSummary run_study(const Study& study, const RunOptions& opt) {
       SimOptions so;
       so.out_dir = (out_root / folder_of(c.key)).string();
       so.quiet = true;
-      so.cancel = opt.cancel;
+      so.stop = opt.stop;
+      so.scene_text = scene_text_of(c);
+      if (usable_checkpoint(so.out_dir, so.scene_text)) so.restart_dir = so.out_dir;
       so.classify_from = study.classify_from ? *study.classify_from : default_classify_from(c.scene);
       // The last cases to start take the cores that no other case of this
       // sweep uses (a study of one case runs it on all of them).
@@ -182,21 +222,27 @@ RunSummary run_study(const Study& study, const RunOptions& opt) {
       int pending = 0;
       for (const auto& [status, n] : db.status_counts(study_id))
         if (status == "pending") pending += n;
-      so.threads = pending == 0 ? std::max(1, jobs - others) : 1;
+      so.threads = pending == 0 ? std::max(1, cores - others) : 1;
       ++running;
       bool cancelled = false;
       try {
         write_scene_file(so.out_dir, c);
         const SimResult r = run_scene(c.scene, place_particles(c.scene), so);
-        cancelled = r.cancelled;
-        result.status = r.unstable ? "unstable" : "done";
+        cancelled = r.cancelled && !r.stopped;
+        result.status = r.unstable ? "unstable" : r.stopped ? "stopped" : "done";
         result.message = r.reason;
+        if (r.stopped)
+          result.message = fmt::format("stopped by SIGTERM at t = {:.6g} s; its checkpoint is in its folder", r.stopped_at);
+        if (r.restarted_from >= 0) {
+          std::lock_guard<std::mutex> g(lock);
+          ++summary.restarted;
+        }
         result.wall_seconds = r.wall_seconds;
-        result.metrics = r.metrics;
+        if (!r.stopped) result.metrics = r.metrics;  // a stopped run's figures are of a part of it
         result.output_dir = (fs::path(study.name) / folder_of(c.key)).string();
         // An unstable run keeps its diagnostics (metrics, the reason, its
         // folder) but no series or snapshot: nothing that reads as a result.
-        if (!r.unstable) {
+        if (!r.unstable && !r.stopped) {
           result.series = r.series;
           result.snapshot = r.snapshot;
         }
@@ -215,7 +261,10 @@ RunSummary run_study(const Study& study, const RunOptions& opt) {
       db.finish(run->id, result);
       {
         std::lock_guard<std::mutex> g(lock);
-        (result.status == "done" ? summary.done : result.status == "unstable" ? summary.unstable : summary.failed)++;
+        (result.status == "done"       ? summary.done
+         : result.status == "unstable" ? summary.unstable
+         : result.status == "stopped"  ? summary.stopped
+                                       : summary.failed)++;
       }
       report(c.key, result.status, result.wall_seconds);
     }

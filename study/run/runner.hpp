@@ -8,26 +8,35 @@
 // folder is results/<study>/<case key> beside the database; its row in
 // `runs` records status, wall seconds, engine version, the resolved scene
 // and the summary's figures in `metrics`. Cases already done are skipped;
-// cases left running by a killed sweep run again. Ctrl-C (the cancel flag)
-// stops the cases in flight and puts them back to pending.
+// cases left running by a killed sweep run again. Ctrl-C (the stop flag
+// at SIGINT) stops the cases in flight and puts them back to pending;
+// SIGTERM (Slurm at a job's time limit) stops them as `stopped`. Either
+// way each leaves a checkpoint in its folder, and the next sweep goes on
+// from it (as from the last periodic one, output.checkpoint, of a case
+// killed with kill -9) rather than from t = 0.
 
 #include <atomic>
 #include <string>
 #include <vector>
 
+#include "db/database.hpp"
 #include "study/input/study_file.hpp"
 
 namespace pneumap {
 
 struct RunOptions {
   std::string db_path;  // empty: results/<study>.sqlite
-  int jobs = 0;         // 0: the core count
+  int jobs = 0;         // 0: the cores this process may use
   bool quiet = false;
-  const std::atomic<bool>* cancel = nullptr;
+  const std::atomic<int>* stop = nullptr;  // the signal that stops the sweep (SIGINT, SIGTERM), 0: none
+  // Only the case with this key (run --case, what a Slurm array task runs);
+  // only its row is added to the database. "": every case.
+  std::string only_case;
 };
 
 struct RunSummary {
-  int done = 0, failed = 0, unstable = 0, skipped = 0, released = 0;
+  int done = 0, failed = 0, unstable = 0, skipped = 0, released = 0, stopped = 0;
+  int restarted = 0;  // cases that went on from a checkpoint
   // Recorded cases whose stored scene differs from the one the study file
   // gives now (it was edited): kept as they are, and said so.
   std::vector<std::string> changed;
@@ -35,5 +44,23 @@ struct RunSummary {
 };
 
 RunSummary run_study(const Study& study, const RunOptions& options);
+
+// The cores this process may run on (its CPU affinity: what taskset or
+// Slurm's binding leave it), at least 1.
+int usable_cores();
+
+// The case folder's name for a case key ("gas.velocity=10;seed=1" stays
+// readable; path separators and other odd characters become '_').
+std::string folder_of(const std::string& case_key);
+
+// Records the study in the database: its row, its cases as pending (those
+// not there yet; with only_case that case alone) and its expected labels.
+// Returns the study's id. Throws std::invalid_argument when only_case is
+// not a case of the study.
+std::int64_t record_study(Database& db, const Study& study, const std::string& only_case = "");
+
+// The resolved scene of a study case as text (what the database stores and
+// checkpoints are written for).
+std::string scene_text_of(const StudyCase& c);
 
 }  // namespace pneumap

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -17,6 +18,7 @@
 #include "study/output/json_writer.hpp"
 #include "pneumap/version.hpp"
 #include "study/run/progress.hpp"
+#include "study/run/checkpoint_file.hpp"
 #include "study/run/classify_frames.hpp"
 #include "study/run/impact_probe.hpp"
 #include "study/run/slip_probe.hpp"
@@ -37,14 +39,22 @@ bool conservative(const SceneParams& s) {
 using Figures = std::vector<std::pair<std::string, double>>;
 
 void write_summary(const std::string& path, const SceneParams& s, const Simulation& sim, const StabilityFigures& fig,
-                   double wall_seconds, double energy_drift, bool cancelled, const std::optional<Classification>& c,
+                   double wall_seconds, double energy_drift, const char* status, double restarted_from,
+                   const std::optional<Classification>& c,
                    const std::pair<std::string, Figures>& probe) {
   const double particle_steps = static_cast<double>(sim.size()) * static_cast<double>(sim.steps());
   JsonWriter j;
   j.begin_object();
   j.field("name", s.name);
-  // A run stopped from outside wrote no result: its status says so.
-  j.field("status", sim.watch().unstable ? "unstable" : cancelled ? "cancelled" : "ok");
+  // A run stopped from outside wrote no result: its status says so
+  // (stopped: by SIGTERM, cancelled: by Ctrl-C; both left a checkpoint).
+  j.field("status", status);
+  if (std::string(status) == "stopped" || std::string(status) == "cancelled") {
+    j.field("stopped_at", sim.time());
+    j.field("checkpoint", std::string("checkpoint.bin"));
+  }
+  // A restarted run: the checkpoint's time it went on from (s).
+  if (restarted_from >= 0) j.field("restarted_from", restarted_from);
   if (sim.watch().unstable) {
     j.field("reason", sim.watch().reason);
     j.field("unstable_time", sim.watch().unstable_time);
@@ -157,6 +167,40 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
   if (!f) throw std::runtime_error("cannot write " + path);
 }
 
+// What the run loop carries from frame to frame beside the simulation:
+// its part of a checkpoint.
+struct RunLoop {
+  long frame = 1;                // the next frame's number (frame 0 is t = 0)
+  double next_frame = 0;         // s
+  double next_checkpoint = 0;    // s (infinity: none by time)
+  double drop_integral = 0, drop_time = 0;  // the gas watch's sums at the last frame
+  long drop_steps = 0;
+  double e0 = 0;                 // J, the energy at t = 0 (conservative scenes)
+  double wall_before = 0;        // s of wall time of the run's parts before this one
+  std::int64_t frames_bytes = 0, gas_bytes = 0;  // what frames.csv and gas.csv held
+  std::vector<SeriesPoint> series;
+
+  void checkpoint(StateArchive& a) {
+    a.section("run");
+    a.io(frame), a.io(next_frame), a.io(next_checkpoint), a.io(drop_integral), a.io(drop_time), a.io(drop_steps);
+    a.io(e0), a.io(wall_before), a.io(frames_bytes), a.io(gas_bytes);
+    std::uint64_t n = series.size();
+    a.io(n);
+    if (a.loading()) series.resize(n);
+    for (SeriesPoint& p : series) a.io(p.name), a.io(p.t), a.io(p.value);
+  }
+};
+
+// A restart into another folder takes the outputs so far with it.
+void copy_outputs(const std::filesystem::path& from, const std::filesystem::path& to) {
+  namespace fs = std::filesystem;
+  if (fs::equivalent(from, to)) return;
+  for (const char* name : {"frames.csv", "gas.csv", "particles.pvd", "gas.pvd"})
+    if (fs::exists(from / name)) fs::copy_file(from / name, to / name, fs::copy_options::overwrite_existing);
+  if (fs::exists(from / "vtk"))
+    fs::copy(from / "vtk", to / "vtk", fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+}
+
 }  // namespace
 
 SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& particles, const SimOptions& opt) {
@@ -167,33 +211,44 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
   Simulation sim(s, particles);
   sim.set_threads(opt.threads);
 
+  // A restart reads the loop's part first: the output files go on from it.
+  RunLoop loop;
+  std::optional<StateArchive> restored;
+  if (!opt.restart_dir.empty()) {
+    restored = read_checkpoint(opt.restart_dir, opt.scene_text);
+    loop.checkpoint(*restored);
+    copy_outputs(opt.restart_dir, out);
+  }
+  const bool restart = restored.has_value();
+
   std::unique_ptr<FramesCsvWriter> frames;
   std::unique_ptr<GasCsvWriter> gas_csv;
   std::unique_ptr<VtkWriter> vtk;
-  if (s.output.frames) frames = std::make_unique<FramesCsvWriter>((out / "frames.csv").string());
-  if (s.output.gas && sim.gas()) gas_csv = std::make_unique<GasCsvWriter>((out / "gas.csv").string());
+  if (s.output.frames)
+    frames = restart ? std::make_unique<FramesCsvWriter>((out / "frames.csv").string(), loop.frames_bytes)
+                     : std::make_unique<FramesCsvWriter>((out / "frames.csv").string());
+  if (s.output.gas && sim.gas())
+    gas_csv = restart ? std::make_unique<GasCsvWriter>((out / "gas.csv").string(), loop.gas_bytes)
+                      : std::make_unique<GasCsvWriter>((out / "gas.csv").string());
   if (s.output.vtk) vtk = std::make_unique<VtkWriter>(opt.out_dir, 0.5 * s.particles.diameter);
   std::optional<RegimeClassifier> classifier;
   if (opt.classify_from) classifier.emplace(pipe_geometry(s));
   Frame seen;  // what the classifier sees of a recorded frame
-  std::vector<SeriesPoint> series;
-  double drop_integral = 0, drop_time = 0;  // the gas watch's sums at the last frame
-  long drop_steps = 0;
   auto record = [&] {
     const bool classify = classifier && sim.time() >= *opt.classify_from - 0.5 * sim.dt();
     {
       const auto snap = sim.snapshot();
       double vx = 0;
       for (const ParticleView& p : snap) vx += p.vx;
-      series.push_back({"mean_solids_velocity", sim.time(), snap.empty() ? 0.0 : vx / snap.size()});
+      loop.series.push_back({"mean_solids_velocity", sim.time(), snap.empty() ? 0.0 : vx / snap.size()});
       // The pressure drop: its time mean over the fluid steps since the last frame.
-      if (sim.gas() && sim.gas_watch().fluid_steps > drop_steps) {
+      if (sim.gas() && sim.gas_watch().fluid_steps > loop.drop_steps) {
         const GasWatch& g = sim.gas_watch();
-        series.push_back({"pressure_drop", sim.time(),
-                          (g.pressure_drop_integral - drop_integral) / (g.fluid_time - drop_time)});
-        drop_integral = g.pressure_drop_integral;
-        drop_time = g.fluid_time;
-        drop_steps = g.fluid_steps;
+        loop.series.push_back({"pressure_drop", sim.time(),
+                               (g.pressure_drop_integral - loop.drop_integral) / (g.fluid_time - loop.drop_time)});
+        loop.drop_integral = g.pressure_drop_integral;
+        loop.drop_time = g.fluid_time;
+        loop.drop_steps = g.fluid_steps;
       }
       if (frames) frames->write(sim.time(), snap);
       if (vtk) vtk->write(sim.time(), snap);
@@ -225,41 +280,96 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
     }
     return true;
   };
+  // The state beyond the loop's, in one order for writing and reading.
+  const auto state = [&](StateArchive& a) {
+    sim.checkpoint(a);
+    bool have[4] = {classifier.has_value(), impact_probe.has_value(), slip_probe.has_value(), vtk != nullptr};
+    for (bool& h : have) a.io(h);
+    if (a.loading() && (have[0] != classifier.has_value() || have[3] != (vtk != nullptr)))
+      throw CheckpointError("the checkpoint was written with other outputs or another classification window");
+    if (classifier) classifier->checkpoint(a);
+    if (impact_probe) impact_probe->checkpoint(a);
+    if (slip_probe) slip_probe->checkpoint(a);
+    if (vtk) vtk->checkpoint(a);
+  };
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto wall_now = [&] {
+    return loop.wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  const auto save = [&] {
+    if (opt.scene_text.empty()) return;
+    if (frames) loop.frames_bytes = frames->size();
+    if (gas_csv) loop.gas_bytes = gas_csv->size();
+    const double wall_before = loop.wall_before;
+    loop.wall_before = wall_now();
+    StateArchive a = StateArchive::writer();
+    loop.checkpoint(a);
+    state(a);
+    loop.wall_before = wall_before;
+    write_checkpoint(opt.out_dir, opt.scene_text, sim.time(), a);
+  };
 
   const bool lossless = conservative(s);
-  const double e0 = lossless ? sim.total_energy() : 0.0;
-  record();
+  const double duration = s.time.duration, every = s.output.every;
+  if (restart) {
+    state(*restored);
+    restored->expect_end();
+  } else {
+    loop.e0 = lossless ? sim.total_energy() : 0.0;
+    loop.next_frame = std::min(duration, every);
+    loop.next_checkpoint =
+        s.output.checkpoint > 0 ? s.output.checkpoint : std::numeric_limits<double>::infinity();
+    record();
+  }
+  const double restarted_from = restart ? sim.time() : -1.0;
 
   Progress progress(opt.quiet, s.time.duration);
-  const auto t0 = std::chrono::steady_clock::now();
-  const double duration = s.time.duration, every = s.output.every;
   // Progress is refreshed every this many steps between frames.
   const double chunk = 2000 * sim.dt();
-  long frame = 1;
-  double next_frame = std::min(duration, every);
-  bool cancelled = false;
+  int stop_signal = 0;
   while (sim.time() < duration - 0.5 * sim.dt()) {
-    if (opt.cancel && opt.cancel->load()) {
-      cancelled = true;
+    if (opt.stop && (stop_signal = opt.stop->load()) != 0) break;
+    if (sim.time() >= opt.stop_at - 0.5 * sim.dt()) {
+      stop_signal = SIGTERM;
       break;
     }
-    const double target = std::min(next_frame, sim.time() + chunk);
+    const double target = std::min({loop.next_frame, loop.next_checkpoint, opt.stop_at, sim.time() + chunk});
     if (!advance(target)) break;
     progress.update(sim.time(), sim.steps());
-    if (sim.time() >= next_frame - 0.5 * sim.dt()) {
+    if (sim.time() >= loop.next_frame - 0.5 * sim.dt()) {
       record();
-      next_frame = std::min(duration, ++frame * every);
+      loop.next_frame = std::min(duration, ++loop.frame * every);
+    }
+    if (sim.time() >= loop.next_checkpoint - 0.5 * sim.dt() && sim.time() < duration - 0.5 * sim.dt()) {
+      save();
+      loop.next_checkpoint += s.output.checkpoint;
     }
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const bool cancelled = stop_signal != 0;
+  if (cancelled && !sim.watch().unstable) save();
+  const double wall = wall_now();
   progress.finish();
   if (frames) frames->flush();
   if (gas_csv) gas_csv->flush();
   if (vtk) vtk->finish();
+  // A run that ended needs its checkpoint no more.
+  if (!cancelled && !opt.scene_text.empty()) remove_checkpoint(opt.out_dir);
+  std::vector<SeriesPoint>& series = loop.series;
+  const double e0 = loop.e0;
 
   double drift = std::numeric_limits<double>::quiet_NaN();
   if (lossless && e0 != 0.0 && !sim.watch().unstable) drift = (sim.total_energy() - e0) / std::abs(e0);
-  SimResult r{sim.watch().unstable, cancelled, sim.watch().reason, wall, sim.steps(), {}, {}, std::move(series), {}};
+  SimResult r;
+  r.unstable = sim.watch().unstable;
+  r.cancelled = cancelled;
+  r.stopped = stop_signal == SIGTERM;
+  r.restarted_from = restarted_from;
+  r.stopped_at = cancelled ? sim.time() : 0.0;
+  r.reason = sim.watch().reason;
+  r.wall_seconds = wall;
+  r.steps = sim.steps();
+  r.series = std::move(series);
   if (!r.unstable && !cancelled) {  // a finished run ends on a recorded frame
     r.snapshot.t = sim.time();
     for (const ParticleView& p : sim.snapshot()) r.snapshot.particles.push_back({p.id, p.x, p.y, p.vx, p.vy});
@@ -270,7 +380,9 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
   std::pair<std::string, Figures> probe;
   if (!sim.watch().unstable && impact_probe) probe = {"impact", impact_probe->metrics()};
   if (!sim.watch().unstable && slip_probe) probe = {"slip", slip_probe->metrics()};
-  write_summary((out / "summary.json").string(), s, sim, fig, wall, drift, cancelled, r.classification, probe);
+  const char* status = r.unstable ? "unstable" : r.stopped ? "stopped" : cancelled ? "cancelled" : "ok";
+  write_summary((out / "summary.json").string(), s, sim, fig, wall, drift, status, restarted_from, r.classification,
+                probe);
   const double particle_steps = static_cast<double>(sim.size()) * static_cast<double>(sim.steps());
   r.metrics = {{"wall_seconds", wall},
                {"steps", static_cast<double>(sim.steps())},

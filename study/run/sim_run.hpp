@@ -3,6 +3,7 @@
 // frames.csv and the ParaView files into an output folder.
 
 #include <atomic>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -17,9 +18,23 @@ namespace pneumap {
 struct SimOptions {
   std::string out_dir;
   bool quiet = false;
-  // Set from outside (Ctrl-C in a sweep): the run stops at its next chunk
-  // of steps and reports cancelled; what it wrote is not a result.
-  const std::atomic<bool>* cancel = nullptr;
+  // Set from outside to the signal that stops the run (SIGINT: Ctrl-C,
+  // SIGTERM: Slurm at a job's time limit): the run stops at its next chunk
+  // of steps, writes a checkpoint (with scene_text) and reports cancelled
+  // (SIGINT) or stopped (SIGTERM); what it wrote is not a result.
+  const std::atomic<int>* stop = nullptr;
+  // The scene as text, what a checkpoint is written for and checked
+  // against on restart (study/run/checkpoint_file.hpp); empty: the run
+  // writes no checkpoint.
+  std::string scene_text;
+  // Go on from the checkpoint in this folder (sim --restart) instead of
+  // from t = 0; another folder than out_dir has its frames.csv, gas.csv
+  // and ParaView files copied into out_dir first. Throws CheckpointError
+  // when the checkpoint is missing, damaged, or of another build or scene.
+  std::string restart_dir;
+  // Stop as SIGTERM would, with a checkpoint, once the run reaches this
+  // simulated time (s; sim --stop-at: a long run in slices); infinity: never.
+  double stop_at = std::numeric_limits<double>::infinity();
   // Classify the recorded frames at t >= this (s): the label goes into
   // summary.json and SimResult. Frames are fed to the classifier as they
   // are recorded, whether or not frames.csv is written.
@@ -32,8 +47,11 @@ struct SimOptions {
 struct SimResult {
   bool unstable = false;
   bool cancelled = false;
+  bool stopped = false;          // by SIGTERM, with a checkpoint to go on from
+  double restarted_from = -1;    // s: the checkpoint it went on from (-1: it started at t = 0)
+  double stopped_at = 0;         // s, of a cancelled or stopped run
   std::string reason;
-  double wall_seconds = 0;
+  double wall_seconds = 0;  // summed over the run's parts when it was restarted
   long steps = 0;
   // The summary's figures, name -> value (the study runner's metrics).
   std::vector<std::pair<std::string, double>> metrics;

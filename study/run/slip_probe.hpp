@@ -24,6 +24,11 @@ class SlipProbe {
   void observe(const Simulation& sim);
   // "terminal_slip" (m/s), once the last quarter has begun.
   std::vector<std::pair<std::string, double>> metrics() const;
+  // What it has summed so far, for a checkpoint.
+  void checkpoint(StateArchive& a) {
+    a.section("slip probe");
+    a.io(sum_), a.io(samples_);
+  }
 
  private:
   double from_;
