@@ -123,6 +123,8 @@ TEST(Pieces, SlurmScriptsRunTaskByTaskGiveTheSweepsDatabase) {
     EXPECT_TRUE(contains(array, want)) << want << "\n" << array;
   EXPECT_TRUE(contains(read_text(slurm / "merge.sh"), " db merge ")) << read_text(slurm / "merge.sh");
   ASSERT_EQ(lines_of(read_text(slurm / "cases.txt")).size(), 4u);
+  // Every case resolved into its folder before anything runs.
+  EXPECT_TRUE(contains(read_text(slurm / "shards/pieces/particles.seed=1;gas.velocity=8/scene.yaml"), "velocity: 8"));
 
   // Task 2 alone, then a second dry submission: three cases left.
   const std::string task = "cd " + shell_quote(dir.path().string()) + " && SLURM_ARRAY_TASK_ID=";

@@ -4,8 +4,9 @@ per case (the paper's label beside it) and variant, each seed's label, then
 the seeds' mean suspended / heap / largest spanning share; the last row counts
 the paper's label over the seeds (a case whose seeds split counts half).
 A variant is a case key less its gas.velocity, particles.loading and seed.
-  studies/sensitivity/table.py CSV [CSV ...] [--vertical] [--map]
+  studies/sensitivity/table.py CSV [CSV ...] [--vertical] [--map] [--wall]
 --map: a row for every speed the CSVs hold (a full map), not only the paper's.
+--wall: each cell ends with the seeds' mean wall seconds.
 `pneumap report` draws the like from a database; this reads the CSVs kept in
 docs/sensitivity/, whose databases are not kept."""
 import collections, csv, os, sys
@@ -45,6 +46,7 @@ for u in speeds:
             def share(k):  # the seeds' mean; nan: no heaps in a vertical pipe, no statistics from an unstable run
                 mean = sum(f(r,k) for r in rs)/len(rs)
                 return '-' if mean != mean else f'{mean:.2f}'
-            row += ' ' + '/'.join(AB.get(l,l) for l in labs) + f" {share('suspended_share')} / {share('heap_share')} / {share('largest_spanning_share')} |"
+            wall = f", {sum(f(r,'wall_seconds') for r in rs)/len(rs):.0f} s" if '--wall' in sys.argv else ''
+            row += ' ' + '/'.join(AB.get(l,l) for l in labs) + f" {share('suspended_share')} / {share('heap_share')} / {share('largest_spanning_share')}{wall} |"
         print(row)
 print('| paper\'s label, share of seeds |' + ''.join(f' {score[v]:.1f} of {ran[v]} |' for v in variants))

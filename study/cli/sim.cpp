@@ -85,7 +85,7 @@ int run_sim(const SimArgs& a) {
   }
   if (r.cancelled) {
     std::fprintf(stderr, "%s at t = %g s: checkpoint %s; go on with: pneumap sim %s --restart %s --out %s\n",
-                 r.stopped ? "stopped (SIGTERM)" : "interrupted", r.stopped_at, checkpoint_path(a.out).c_str(),
+                 r.stopped ? "stopped" : "interrupted (Ctrl-C)", r.stopped_at, checkpoint_path(a.out).c_str(),
                  a.scene.c_str(), a.out.c_str(), a.out.c_str());
     return exit_other;
   }

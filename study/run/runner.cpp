@@ -64,16 +64,6 @@ std::vector<ExpectedRow> expected_of(const Study& s) {
   return out;
 }
 
-// The case's resolved scene beside its outputs, so that its frames can be
-// classified again (`pneumap classify frames.csv --scene scene.yaml`) or
-// the case rerun on its own (`pneumap sim scene.yaml`).
-void write_scene_file(const std::string& dir, const StudyCase& c) {
-  fs::create_directories(dir);
-  std::ofstream f(fs::path(dir) / "scene.yaml");
-  f << "# case " << c.key << " of a study, as run\n" << scene_text(c.scene_yaml) << "\n";
-  if (!f) throw std::runtime_error("cannot write " + (fs::path(dir) / "scene.yaml").string());
-}
-
 // The label into labels; the window's statistics into metrics (a figure
 // that has no value, such as the persistence of no cluster, is left out);
 // the per-frame statistics into series.
@@ -116,6 +106,14 @@ std::string folder_of(const std::string& key) {
 }
 
 std::string scene_text_of(const StudyCase& c) { return scene_text(c.scene_yaml); }
+
+void write_scene_file(const std::string& dir, const StudyCase& c) {
+  fs::create_directories(dir);
+  std::ofstream f(fs::path(dir) / "scene.yaml");
+  f << "# case " << c.key << " of a study, as run\n" << scene_text(c.scene_yaml) << "\n";
+  if (!f) throw std::runtime_error("cannot write " + (fs::path(dir) / "scene.yaml").string());
+}
+
 
 std::int64_t record_study(Database& db, const Study& study, const std::string& only_case) {
   const std::int64_t study_id = db.ensure_study(study.name, study.spec);

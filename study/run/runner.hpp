@@ -59,6 +59,11 @@ std::string folder_of(const std::string& case_key);
 // not a case of the study.
 std::int64_t record_study(Database& db, const Study& study, const std::string& only_case = "");
 
+// The case's resolved scene as DIR/scene.yaml, beside its outputs, so that
+// its frames can be classified again (`pneumap classify frames.csv --scene
+// scene.yaml`) or the case run on its own (`pneumap sim scene.yaml`).
+void write_scene_file(const std::string& dir, const StudyCase& c);
+
 // The resolved scene of a study case as text (what the database stores and
 // checkpoints are written for).
 std::string scene_text_of(const StudyCase& c);

@@ -114,6 +114,9 @@ SlurmPlan plan_slurm(const Study& study, const SlurmOptions& opt) {
     if (to_run.count(c.key)) plan.keys.push_back(c.key);
   if (plan.keys.empty()) return plan;
 
+  // Each case resolved into its folder before anything is submitted.
+  for (const StudyCase& c : study.cases)
+    if (to_run.count(c.key)) write_scene_file((shards / study.name / folder_of(c.key)).string(), c);
   std::string cases;
   for (const std::string& key : plan.keys) cases += folder_of(key) + "\t" + key + "\n";
   write_text(dir / "cases.txt", cases, false);
