@@ -15,3 +15,12 @@ gtest_discover_tests(pneumap_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 # root; exit 77 (skipped) where its daemons cannot start.
 add_test(NAME SlurmCluster COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_cluster_test.sh $<TARGET_FILE:pneumap>)
 set_tests_properties(SlurmCluster PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200)
+
+# docs/analysis.md's code, run as a user would (tests/docs_analysis_test.py):
+# pandas and ParaView's blocks are skipped (exit 77), and said so, where
+# those are not installed.
+foreach(tool sqlite pandas paraview)
+  add_test(NAME DocsAnalysis.${tool}
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_analysis_test.py $<TARGET_FILE:pneumap> ${PROJECT_SOURCE_DIR} ${tool})
+  set_tests_properties(DocsAnalysis.${tool} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endforeach()
