@@ -238,7 +238,8 @@ inline double number_of(const Json& obj, std::string_view key) {
 // ---------------------------------------------------------------------------
 // Runs in the background
 
-// Waits (up to 10 s) until the process is gone.
+// A sweep started in the background by the shell is not this process's
+// child, so waitpid cannot wait for it: poll (up to 10 s) until it is gone.
 inline void wait_until_gone(int pid) {
   for (int k = 0; k < 1000 && ::kill(pid, 0) == 0; ++k) ::usleep(10000);
 }

@@ -330,11 +330,26 @@ TEST_F(Sim, FramesCsvHasFiveFramesOfAllParticlesInsideThePipe) {
   std::set<long> all_ids;
   for (long id = 0; id < 50; ++id) all_ids.insert(id);
   for (std::size_t k = 0; k < frames.size(); ++k) {
-    // Recorded at the first step at or after k * every: within one dt (and
-    // the 6 decimals of the column).
-    EXPECT_NEAR(frames[k].first, 0.005 * static_cast<double>(k), dt + 1e-6) << "frame " << k;
+    // Recorded at the first step at or after k * every: within one dt.
+    EXPECT_NEAR(frames[k].first, 0.005 * static_cast<double>(k), dt) << "frame " << k;
     EXPECT_EQ(frames[k].second, all_ids) << "frame " << k;
   }
+}
+
+// frames.csv writes each frame's time to every digit: frames 5e-7 s apart
+// (where six decimals made one time of two) read back as distinct times,
+// each exactly the step count times dt that the run reached.
+TEST_F(Sim, FrameTimesKeepEveryDigit) {
+  std::string yaml = small_scene();
+  yaml.replace(yaml.find("duration: 0.02"), 14, "duration: 2.0e-6");
+  yaml.replace(yaml.find("every: 0.005"), 12, "every: 5.0e-7");
+  const double dt = number_of(run_ok(yaml), "dt");
+  ASSERT_LE(dt, 5e-7);
+  std::set<double> times;
+  for (const auto& line : lines_of(read_text(dir_ / "out/frames.csv")))
+    if (line[0] != 't') times.insert(std::stod(line.substr(0, line.find(','))));
+  ASSERT_EQ(times.size(), 5u);
+  for (const double t : times) EXPECT_EQ(t, static_cast<double>(std::llround(t / dt)) * dt) << t;
 }
 
 TEST_F(Sim, WritesParaViewFilesForEveryFrame) {
@@ -388,19 +403,21 @@ TEST_F(Sim, GasSceneWritesGasCsvAndGasStages) {
   EXPECT_TRUE(fs::exists(dir_ / "out/vtk/gas_00004.vti"));
   // After gas.start the inlet column carries the inlet velocity; before
   // it the gas is at rest.
-  auto u_of = [&](const std::string& prefix) {
-    for (const auto& row : rows)
-      if (row.rfind(prefix, 0) == 0) {
-        std::stringstream ss(row);
-        std::string field;
-        for (int k = 0; k < 6; ++k) std::getline(ss, field, ',');
-        return std::stod(field);
-      }
-    ADD_FAILURE() << "no row " << prefix;
+  // (t is written to every digit: the frame's time within a step of t.)
+  auto u_of = [&](double t, const std::string& cell) {
+    for (std::size_t k = 1; k < rows.size(); ++k) {
+      std::stringstream ss(rows[k]);
+      std::string field;
+      std::getline(ss, field, ',');
+      if (std::abs(std::stod(field) - t) > 1e-9 || rows[k].find("," + cell + ",") != field.size()) continue;
+      for (int c = 1; c < 6; ++c) std::getline(ss, field, ',');
+      return std::stod(field);
+    }
+    ADD_FAILURE() << "no row at t = " << t << " for cell " << cell;
     return -1.0;
   };
-  EXPECT_NEAR(u_of("0.020000,0,5,"), 5.0, 0.5);
-  EXPECT_EQ(u_of("0.000000,0,5,"), 0.0);
+  EXPECT_NEAR(u_of(0.02, "0,5"), 5.0, 0.5);
+  EXPECT_EQ(u_of(0.0, "0,5"), 0.0);
 }
 
 TEST_F(Sim, SceneWithoutGasHasNoGasStagesNorGasCsv) {
@@ -491,8 +508,32 @@ TEST(Cli, QueryReadsAndCannotWrite) {
   EXPECT_EQ(dir.run("query --db " + shell_quote((dir / "missing.sqlite").string())).code, 2);
 }
 
-// A sweep started in the background by the shell is not this process's
-// child, so waitpid cannot wait for it: poll until it is gone.
+// query --format table rounds figures to what they mean (loading to 3
+// significant figures, seconds to 0.1 s); csv and json keep every digit.
+TEST(Cli, QueryTableRoundsWhatCsvKeeps) {
+  TempDir dir;
+  const std::string db_path = (dir / "r.sqlite").string();
+  {
+    pneumap::Database db(db_path, pneumap::Database::Mode::read_write);
+    const auto study = db.ensure_study("demo", "study: demo");
+    db.add_pending_runs(study, {{"a", "horizontal", 10, 0.0800477808134679, 1000, 2.4e-6, 1, "scene"}});
+    const auto run = db.claim_next(study);
+    ASSERT_TRUE(run);
+    pneumap::RunResult r;
+    r.status = "done";
+    r.wall_seconds = 9.326417799;
+    db.finish(run->id, r);
+  }
+  const std::string sql = " 'SELECT loading, particles, dt, wall_seconds FROM runs'";
+  const Result table = dir.run("query --db " + shell_quote(db_path) + " --format table" + sql);
+  ASSERT_EQ(table.code, 0) << table.err;
+  const auto lines = lines_of(table.out);
+  ASSERT_EQ(lines.size(), 3u) << table.out;
+  EXPECT_EQ(lines[2], "0.08     1000       2.4e-06  9.3") << table.out;
+  const Result csv = dir.run("query --db " + shell_quote(db_path) + sql);
+  EXPECT_TRUE(contains(csv.out, "0.0800477808134679,1000,2.4e-06,9.326417799")) << csv.out;
+}
+
 // `pneumap run`: a sweep runs every case once, a second start skips them.
 TEST(Cli, RunRecordsEveryCaseAndResumes) {
   TempDir dir;

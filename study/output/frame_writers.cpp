@@ -43,7 +43,7 @@ void CsvFile::flush() { std::fflush(f_); }
 void FramesCsvWriter::write(double t, const std::vector<ParticleView>& ps) {
   fmt::memory_buffer buf;
   for (const ParticleView& p : ps)
-    fmt::format_to(std::back_inserter(buf), "{:.6f},{},{:.9g},{:.9g},{:.6g},{:.6g},{:.6g}\n", t, p.id, p.x, p.y,
+    fmt::format_to(std::back_inserter(buf), "{},{},{:.9g},{:.9g},{:.6g},{:.6g},{:.6g}\n", t, p.id, p.x, p.y,
                    p.vx, p.vy, p.omega);
   file_.write(buf);
 }
@@ -55,7 +55,7 @@ void GasCsvWriter::write(double t, const GasSolver& gas, const std::vector<doubl
     for (int i = 0; i < g.nx; ++i) {
       double u, v;
       gas.cell_velocity(i, j, u, v);
-      fmt::format_to(std::back_inserter(buf), "{:.6f},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", t, i, j,
+      fmt::format_to(std::back_inserter(buf), "{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", t, i, j,
                      (i + 0.5) * g.h, (j + 0.5) * g.h, u, v, gas.p[g.cell(i, j)], eps[g.cell(i, j)]);
     }
   file_.write(buf);

@@ -1,6 +1,9 @@
 #include "study/output/query_output.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+
+#include <fmt/format.h>
 
 #include "study/output/json_writer.hpp"
 
@@ -20,6 +23,17 @@ std::string csv_field(const std::optional<std::string>& v) {
 }
 
 
+// A number as a table shows it, rounded to what it means: seconds to
+// 0.1 s (a column whose name says seconds), other decimals to 3
+// significant figures (a loading of 0.0800477808 reads 0.08), whole
+// numbers as they are. csv and json keep every digit.
+std::string table_number(const std::string& column, const std::string& v) {
+  if (v.find_first_of(".eE") == std::string::npos) return v;  // an INTEGER
+  const double x = std::strtod(v.c_str(), nullptr);
+  if (column.find("seconds") != std::string::npos) return fmt::format("{:.1f}", x);
+  return fmt::format("{:.3g}", x);
+}
+
 }  // namespace
 
 std::string format_query(const QueryResult& r, QueryFormat format) {
@@ -36,10 +50,14 @@ std::string format_query(const QueryResult& r, QueryFormat format) {
     line([&](std::size_t c) { return std::optional<std::string>(r.columns[c]); });
     for (const auto& row : r.rows) line([&](std::size_t c) { return row[c]; });
   } else if (format == QueryFormat::table) {
+    std::vector<std::vector<std::string>> shown(r.rows.size(), std::vector<std::string>(n));
+    for (std::size_t k = 0; k < r.rows.size(); ++k)
+      for (std::size_t c = 0; c < n; ++c)
+        if (const auto& v = r.rows[k][c]) shown[k][c] = r.numeric[k][c] ? table_number(r.columns[c], *v) : *v;
     std::vector<std::size_t> width(n);
     for (std::size_t c = 0; c < n; ++c) width[c] = r.columns[c].size();
-    for (const auto& row : r.rows)
-      for (std::size_t c = 0; c < n; ++c) width[c] = std::max(width[c], row[c] ? row[c]->size() : 0);
+    for (const auto& row : shown)
+      for (std::size_t c = 0; c < n; ++c) width[c] = std::max(width[c], row[c].size());
     auto line = [&](auto&& cell) {
       for (std::size_t c = 0; c < n; ++c) {
         const std::string t = cell(c);
@@ -50,7 +68,7 @@ std::string format_query(const QueryResult& r, QueryFormat format) {
     };
     line([&](std::size_t c) { return r.columns[c]; });
     line([&](std::size_t c) { return std::string(width[c], '-'); });
-    for (const auto& row : r.rows) line([&](std::size_t c) { return row[c].value_or(""); });
+    for (const auto& row : shown) line([&](std::size_t c) { return row[c]; });
   } else {
     out = "[";
     for (std::size_t k = 0; k < r.rows.size(); ++k) {
