@@ -345,6 +345,54 @@ void Database::finish(std::int64_t run_id, const RunResult& r) {
   t.commit();
 }
 
+std::optional<std::int64_t> Database::study_id(const std::string& name) {
+  Statement q(db_, "SELECT id FROM studies WHERE name = ?1");
+  q.bind(1, name);
+  if (!q.step()) return std::nullopt;
+  return q.integer(0);
+}
+
+int Database::forget_runs(std::int64_t study_id, const std::string& case_glob) {
+  Transaction t(db_);
+  // The foreign keys' ON DELETE CASCADE takes the labels, metrics, series and snapshots.
+  Statement(db_, "DELETE FROM runs WHERE study_id = ?1 AND case_key GLOB ?2").bind(1, study_id).bind(2, case_glob).run();
+  const int n = sqlite3_changes(db_);
+  t.commit();
+  return n;
+}
+
+int Database::rerun_runs(std::int64_t study_id, const std::string& case_glob, const std::vector<RunRow>& now) {
+  Transaction t(db_);
+  Statement q(db_, "SELECT id, case_key FROM runs WHERE study_id = ?1 AND case_key GLOB ?2 "
+                   "AND status IN ('done', 'failed', 'unstable', 'stopped')");
+  q.bind(1, study_id).bind(2, case_glob);
+  std::vector<std::pair<std::int64_t, std::string>> chosen;
+  while (q.step()) chosen.emplace_back(q.integer(0), q.text(1));
+  for (const auto& [id, key] : chosen) {
+    for (const char* table : {"metrics", "labels", "series", "snapshots"})
+      Statement(db_, (std::string("DELETE FROM ") + table + " WHERE run_id = ?1").c_str()).bind(1, id).run();
+    Statement(db_, "UPDATE runs SET status = 'pending', started = NULL, finished = NULL, wall_seconds = NULL, "
+                   "message = NULL, engine_version = NULL WHERE id = ?1")
+        .bind(1, id)
+        .run();
+    for (const RunRow& r : now)
+      if (r.case_key == key)
+        Statement(db_, "UPDATE runs SET orientation = ?2, gas_velocity = ?3, loading = ?4, particles = ?5, dt = ?6, "
+                       "seed = ?7, scene = ?8 WHERE id = ?1")
+            .bind(1, id)
+            .bind(2, r.orientation)
+            .bind(3, r.gas_velocity)
+            .bind(4, r.loading)
+            .bind(5, static_cast<std::int64_t>(r.particles))
+            .bind(6, r.dt)
+            .bind(7, r.seed)
+            .bind(8, r.scene)
+            .run();
+  }
+  t.commit();
+  return static_cast<int>(chosen.size());
+}
+
 std::vector<std::pair<std::string, std::string>> Database::case_statuses(std::int64_t study_id) {
   Statement q(db_, "SELECT case_key, status FROM runs WHERE study_id = ?1 ORDER BY id");
   q.bind(1, study_id);

@@ -152,6 +152,19 @@ class Database {
   // running; nullopt when it is recorded, running elsewhere or absent.
   std::optional<ClaimedRun> claim_case(std::int64_t study_id, const std::string& case_key);
 
+  // Removes the study's runs whose case key matches the GLOB pattern
+  // (SQLite's GLOB: * ? [..]), with their labels, metrics, series and
+  // snapshots; the next sweep runs them again. Returns how many.
+  int forget_runs(std::int64_t study_id, const std::string& case_glob);
+  // Puts the study's recorded runs (done, failed, unstable, stopped) whose
+  // key matches the pattern back to pending, their results removed and
+  // their scene replaced by the one given (the study file's now), so that
+  // the sweep runs them again. Returns how many.
+  int rerun_runs(std::int64_t study_id, const std::string& case_glob,
+                 const std::vector<RunRow>& now);
+  // The study's id, or nullopt when the database has no study of that name.
+  std::optional<std::int64_t> study_id(const std::string& name);
+
   // Copies a result shard's finished runs (done, failed, unstable, stopped)
   // into this database, with their labels, metrics, series and snapshots,
   // in one transaction. Idempotent: a run already here as the shard has it

@@ -236,3 +236,46 @@ TEST(Pieces, SweepKilledGoesOnFromTheLastPeriodicCheckpoint) {
 
 }  // namespace
 }  // namespace pneumap::test
+
+namespace pneumap::test {
+namespace {
+
+// A changed study or engine is run again case by case in the same
+// database: run --rerun [GLOB] replaces the matching cases' results (their
+// scene the study file's now), db forget removes cases so that the next
+// sweep runs them; the others keep their rows and finish times.
+TEST(Reruns, RerunAndForgetRunTheChosenCasesAgainInTheSameDatabase) {
+  TempDir dir;
+  dir.write("base.yaml", base_scene);
+  const std::string study = dir.write("study.yaml", study_text);
+  const std::string db = (dir / "results/pieces.sqlite").string();
+  ASSERT_EQ(dir.run("run " + shell_quote(study) + " -j 2 --quiet").code, 0);
+  const auto finished = [&](const std::string& key) {
+    return one_value(db, "SELECT finished || ' ' || status FROM runs WHERE case_key = '" + key + "'");
+  };
+  const std::string kept = finished("particles.seed=2;gas.velocity=12");
+  ::sleep(1);  // finish times have one-second resolution
+
+  // The base scene edited: --rerun of seed 1 runs those two again, with the new scene.
+  dir.write("base.yaml", std::string(base_scene) + "contact: {friction: 0.1}\n");
+  const Result rerun = dir.run("run " + shell_quote(study) + " --rerun 'particles.seed=1;*' -j 2");
+  ASSERT_EQ(rerun.code, 0) << rerun.err;
+  EXPECT_TRUE(contains(rerun.err, "2 done, 0 unstable, 0 failed this time, 2 recorded run again (--rerun)")) << rerun.err;
+  EXPECT_EQ(one_value(db, "SELECT COUNT(*) FROM runs WHERE scene LIKE '%friction: 0.1%'"), "2");
+  EXPECT_EQ(one_value(db, "SELECT COUNT(*) FROM labels"), "4");
+  EXPECT_EQ(finished("particles.seed=2;gas.velocity=12"), kept);
+  EXPECT_TRUE(contains(rerun.err, "warning: 2 cases recorded")) << "the two not rerun still have the old scene:\n" << rerun.err;
+
+  const Result forget = dir.run("db forget --db " + shell_quote(db) + " --study pieces --case '*velocity=12'");
+  ASSERT_EQ(forget.code, 0) << forget.err;
+  EXPECT_TRUE(contains(forget.err, "2 cases of pieces forgotten")) << forget.err;
+  EXPECT_EQ(one_value(db, "SELECT COUNT(*) FROM runs"), "2");
+  EXPECT_EQ(one_value(db, "SELECT COUNT(*) FROM labels"), "2") << "a forgotten run's label stayed";
+  const Result again = dir.run("run " + shell_quote(study) + " -j 2");
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_TRUE(contains(again.err, "2 done, 0 unstable, 0 failed this time, 2 already recorded")) << again.err;
+  EXPECT_EQ(dir.run("db forget --db " + shell_quote(db) + " --study nosuch").code, 2);
+}
+
+}  // namespace
+}  // namespace pneumap::test

@@ -31,6 +31,7 @@ struct RunArgs {
   bool slurm = false, dry_run = false;
   std::string partition, time_limit;
   int max_parallel = 0;
+  std::optional<std::string> rerun;  // --rerun [GLOB]
 };
 
 int run_sweep(const RunArgs& a) {
@@ -64,11 +65,13 @@ int run_sweep(const RunArgs& a) {
   ro.quiet = a.quiet;
   ro.stop = &stop_signal;
   ro.only_case = a.only_case;
+  ro.rerun = a.rerun;
   const RunSummary r = run_study(study, ro);
   if (!a.quiet) {
     std::string stopped;
     if (r.stopped > 0) stopped += ", " + std::to_string(r.stopped) + " stopped";
     if (r.restarted > 0) stopped += ", " + std::to_string(r.restarted) + " went on from a checkpoint";
+    if (a.rerun) stopped += ", " + std::to_string(r.rerun) + " recorded run again (--rerun)";
     std::fprintf(stderr, "%s: %d done, %d unstable, %d failed this time%s, %d already recorded; %s\n",
                  study.name.c_str(), r.done, r.unstable, r.failed, stopped.c_str(), r.skipped, r.db_path.c_str());
   }
@@ -97,6 +100,11 @@ void add_run(CLI::App& app, Action& action) {
   run->add_option("-j,--jobs", a->jobs, "parallel cases (default: the cores this process may use)")
       ->check(CLI::NonNegativeNumber);
   run->add_flag("--quiet", a->quiet, "no progress and no per-case lines");
+  run->add_option_function<std::string>(
+         "--rerun", [a](const std::string& glob) { a->rerun = glob.empty() ? "*" : glob; },
+         "run recorded cases again: all, or those whose key matches GLOB (* ? [..]); their results are replaced")
+      ->expected(0, 1)
+      ->default_str("*");
   run->add_option("--case", a->only_case, "run only the case with this key (what each Slurm array task runs)");
   run->add_flag("--slurm", a->slurm,
                 "submit the sweep to Slurm: a job array, one task per case missing, failed or stopped, each into "
@@ -109,6 +117,8 @@ void add_run(CLI::App& app, Action& action) {
   run->callback([a, &action] {
     if (!a->slurm && (!a->partition.empty() || !a->time_limit.empty() || a->max_parallel > 0 || a->dry_run))
       throw CLI::ValidationError("--partition, --time, --max-parallel and --dry-run", "go with --slurm only");
+    if (a->slurm && a->rerun)
+      throw CLI::ValidationError("--rerun", "goes with a local run (db forget, then --slurm, reruns on a cluster)");
     if (a->slurm && !a->only_case.empty())
       throw CLI::ValidationError("--case", "runs one case here; --slurm submits the study's cases");
     action = [a] { return run_sweep(*a); };

@@ -138,6 +138,11 @@ RunSummary run_study(const Study& study, const RunOptions& opt) {
   {
     Database db(summary.db_path, Database::Mode::read_write);
     study_id = record_study(db, study, opt.only_case);
+    if (opt.rerun) {
+      std::vector<RunRow> rows;
+      for (const StudyCase& c : study.cases) rows.push_back(row_of(c));
+      summary.rerun = db.rerun_runs(study_id, *opt.rerun, rows);
+    }
     db.reset_running(study_id);
     std::map<std::string, std::string> now;
     for (const StudyCase& c : study.cases) now[c.key] = scene_text_of(c);
@@ -146,7 +151,7 @@ RunSummary run_study(const Study& study, const RunOptions& opt) {
     if (!summary.changed.empty())  // said at the start, quiet or not: results may not be what the file says
       std::fprintf(stderr,
                    "warning: %zu cases recorded in %s (first: %s) were run with another scene than %s gives now; "
-                   "they are kept as recorded: use another --db to run them again\n",
+                   "they are kept as recorded: run them again with --rerun [GLOB]\n",
                    summary.changed.size(), summary.db_path.c_str(), summary.changed.front().c_str(), study.file.c_str());
     for (const auto& [status, n] : db.status_counts(study_id))
       if (status == "done" || status == "failed" || status == "unstable") summary.skipped += n;

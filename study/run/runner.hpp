@@ -16,6 +16,7 @@
 // killed with kill -9) rather than from t = 0.
 
 #include <atomic>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,11 +33,16 @@ struct RunOptions {
   // Only the case with this key (run --case, what a Slurm array task runs);
   // only its row is added to the database. "": every case.
   std::string only_case;
+  // Run again the recorded cases whose key matches this GLOB (run
+  // --rerun): their results are removed and their scene is the study
+  // file's now. nullopt: recorded cases are kept.
+  std::optional<std::string> rerun;
 };
 
 struct RunSummary {
   int done = 0, failed = 0, unstable = 0, skipped = 0, released = 0, stopped = 0;
   int restarted = 0;  // cases that went on from a checkpoint
+  int rerun = 0;      // recorded cases put back to run again (--rerun)
   // Recorded cases whose stored scene differs from the one the study file
   // gives now (it was edited): kept as they are, and said so.
   std::vector<std::string> changed;
