@@ -144,6 +144,25 @@ class Transaction {
   bool done_ = false;
 };
 
+// A case's figures (orientation, gas velocity, loading, particles, dt,
+// seed, scene) into parameters first .. first + 6.
+Statement& bind_case(Statement& s, int first, const RunRow& r) {
+  return s.bind(first, r.orientation)
+      .bind(first + 1, r.gas_velocity)
+      .bind(first + 2, r.loading)
+      .bind(first + 3, static_cast<std::int64_t>(r.particles))
+      .bind(first + 4, r.dt)
+      .bind(first + 5, r.seed)
+      .bind(first + 6, r.scene);
+}
+
+// Removes what a run recorded (its metrics, labels, series and snapshot),
+// before it is recorded anew or run again.
+void clear_results(sqlite3* db, std::int64_t run_id) {
+  for (const char* table : {"metrics", "labels", "series", "snapshots"})
+    Statement(db, (std::string("DELETE FROM ") + table + " WHERE run_id = ?1").c_str()).bind(1, run_id).run();
+}
+
 }  // namespace
 
 Database::Database(const std::string& path, Mode mode) : path_(path) {
@@ -230,16 +249,7 @@ void Database::add_pending_runs(std::int64_t study_id, const std::vector<RunRow>
               "ON CONFLICT(study_id, case_key) DO NOTHING");
   for (const RunRow& r : runs) {
     sqlite3_reset(s.raw());
-    s.bind(1, study_id)
-        .bind(2, r.case_key)
-        .bind(3, r.orientation)
-        .bind(4, r.gas_velocity)
-        .bind(5, r.loading)
-        .bind(6, static_cast<std::int64_t>(r.particles))
-        .bind(7, r.dt)
-        .bind(8, r.seed)
-        .bind(9, r.scene)
-        .run();
+    bind_case(s.bind(1, study_id).bind(2, r.case_key), 3, r).run();
   }
   t.commit();
 }
@@ -306,10 +316,7 @@ void Database::finish(std::int64_t run_id, const RunResult& r) {
   if (r.status != "done" && r.status != "failed" && r.status != "unstable" && r.status != "stopped")
     throw DatabaseError("a finished run is done, failed, unstable or stopped, not " + r.status);
   Transaction t(db_);
-  Statement(db_, "DELETE FROM metrics WHERE run_id = ?1").bind(1, run_id).run();
-  Statement(db_, "DELETE FROM labels WHERE run_id = ?1").bind(1, run_id).run();
-  Statement(db_, "DELETE FROM series WHERE run_id = ?1").bind(1, run_id).run();
-  Statement(db_, "DELETE FROM snapshots WHERE run_id = ?1").bind(1, run_id).run();
+  clear_results(db_, run_id);
   Statement sn(db_, "INSERT INTO snapshots(run_id, t, particle, x, y, vx, vy) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7)");
   for (const SnapshotParticle& p : r.snapshot.particles) {
     sqlite3_reset(sn.raw());
@@ -369,25 +376,17 @@ int Database::rerun_runs(std::int64_t study_id, const std::string& case_glob, co
   std::vector<std::pair<std::int64_t, std::string>> chosen;
   while (q.step()) chosen.emplace_back(q.integer(0), q.text(1));
   for (const auto& [id, key] : chosen) {
-    for (const char* table : {"metrics", "labels", "series", "snapshots"})
-      Statement(db_, (std::string("DELETE FROM ") + table + " WHERE run_id = ?1").c_str()).bind(1, id).run();
+    clear_results(db_, id);
     Statement(db_, "UPDATE runs SET status = 'pending', started = NULL, finished = NULL, wall_seconds = NULL, "
                    "message = NULL, engine_version = NULL WHERE id = ?1")
         .bind(1, id)
         .run();
     for (const RunRow& r : now)
-      if (r.case_key == key)
-        Statement(db_, "UPDATE runs SET orientation = ?2, gas_velocity = ?3, loading = ?4, particles = ?5, dt = ?6, "
-                       "seed = ?7, scene = ?8 WHERE id = ?1")
-            .bind(1, id)
-            .bind(2, r.orientation)
-            .bind(3, r.gas_velocity)
-            .bind(4, r.loading)
-            .bind(5, static_cast<std::int64_t>(r.particles))
-            .bind(6, r.dt)
-            .bind(7, r.seed)
-            .bind(8, r.scene)
-            .run();
+      if (r.case_key == key) {
+        Statement up(db_, "UPDATE runs SET orientation = ?2, gas_velocity = ?3, loading = ?4, particles = ?5, "
+                          "dt = ?6, seed = ?7, scene = ?8 WHERE id = ?1");
+        bind_case(up.bind(1, id), 2, r).run();
+      }
   }
   t.commit();
   return static_cast<int>(chosen.size());
@@ -497,8 +496,7 @@ MergeReport Database::merge_shard(const std::string& shard_path, const std::stri
     if (dir.empty()) sqlite3_bind_null(up.raw(), 3);
     else up.bind(3, dir);
     up.run();
-    for (const char* table : {"metrics", "labels", "series", "snapshots"})
-      Statement(db_, (std::string("DELETE FROM ") + table + " WHERE run_id = ?1").c_str()).bind(1, id).run();
+    clear_results(db_, id);
     Statement(db_, "INSERT INTO labels(run_id, classifier, regime, confidence, classifier_version) "
                    "SELECT ?1, classifier, regime, confidence, classifier_version FROM shard.labels WHERE run_id = ?2 "
                    "ORDER BY rowid")
