@@ -10,18 +10,29 @@
 namespace pneumap {
 namespace {
 
+// A series as the database names it, and as the figure's legend says it.
+struct Series {
+  const char* name;
+  const char* words;
+};
+
 struct Panel {
   const char* ylabel;
-  std::vector<const char*> names;  // series drawn in this panel
+  std::vector<Series> series;  // drawn in this panel
 };
 
 const std::vector<Panel>& panels() {
   static const std::vector<Panel> p = {
-      {"mean solids velocity (m/s)", {"mean_solids_velocity"}},
-      {"pressure drop (Pa)", {"pressure_drop"}},
-      {"classifier statistics",
-       {"suspended_share", "dense_share", "largest_spanning_share", "heap_share", "layer_share", "axial_cv_excess",
-        "centroid_height"}},
+      {"mean solids velocity (m/s)", {{"mean_solids_velocity", "mean axial velocity of the solids"}}},
+      {"pressure drop (Pa)", {{"pressure_drop", "pressure drop along the pipe"}}},
+      {"share of the solids",
+       {{"suspended_share", "suspended share"},
+        {"dense_share", "share in dense regions"},
+        {"largest_spanning_share", "share in the largest cluster spanning the pipe"},
+        {"heap_share", "share in heaps on the lower wall"},
+        {"layer_share", "share in the layer on the lower wall"},
+        {"axial_cv_excess", "axial non-uniformity (variation beyond Poisson scatter)"},
+        {"centroid_height", "height of the solids' centroid (0 lower wall, 1 upper)"}}},
   };
   return p;
 }
@@ -78,15 +89,15 @@ std::optional<Figure> time_series(Database& db, const StudyRun& run, const std::
     const Panel& panel = panels()[k];
     std::string plot;
     std::vector<double> values;
-    for (const char* name : panel.names) {
-      const auto it = index.find(name);
+    for (const Series& one : panel.series) {
+      const auto it = index.find(one.name);
       if (it == index.end()) continue;
-      for (const auto& [t, v] : series[name]) values.push_back(v);
+      for (const auto& [t, v] : series[one.name]) values.push_back(v);
       plot += fmt::format("{}'{}.dat' index {} using 1:2 with lines lw 1.5 title '{}'", plot.empty() ? "plot " : ", ",
-                          stem, it->second, name);
+                          stem, it->second, one.words);
     }
     body += fmt::format("set ylabel '{}'\n", panel.ylabel);
-    body += k + 1 == panels().size() ? "set xlabel 't (s)'\n" : "unset xlabel\n";
+    body += k + 1 == panels().size() ? "set xlabel 'time (s)'\n" : "unset xlabel\n";
     if (plot.empty()) {
       // Nothing recorded for this panel (a scene without gas has no pressure drop).
       body += "set label 1 'not recorded for this run' at graph 0.5, 0.5 center\nset yrange [0:1]\n"
@@ -94,7 +105,7 @@ std::optional<Figure> time_series(Database& db, const StudyRun& run, const std::
     } else {
       std::string note;
       // Clipping is for one series in time order (the classifier's shares stay in [0, 1]).
-      const std::string range = panel.names.size() == 1 ? robust_range(values, note) : std::string();
+      const std::string range = panel.series.size() == 1 ? robust_range(values, note) : std::string();
       if (!range.empty())
         body += fmt::format("set yrange {}\nset label 2 '{}' at graph 0.01, 0.93 left font ',8'\n", range, note);
       body += plot + "\n";

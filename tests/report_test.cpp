@@ -159,6 +159,16 @@ TEST(Report, DrawsEveryFigureWithItsDataAndAnIndex) {
       expect_png(e.path());
     }
   EXPECT_EQ(series, 10);
+  // Their legends and axes speak in words with units, not variable names.
+  for (const auto& e : fs::directory_iterator(study / "series"))
+    if (e.path().extension() == ".gp") {
+      const std::string gp = read_text(e.path());
+      EXPECT_TRUE(contains(gp, "title 'mean axial velocity of the solids'")) << e.path();
+      EXPECT_TRUE(contains(gp, "set ylabel 'mean solids velocity (m/s)'")) << e.path();
+      EXPECT_TRUE(contains(gp, "set xlabel 'time (s)'")) << e.path();
+      EXPECT_FALSE(contains(gp, "title 'mean_solids_velocity'")) << e.path();
+      EXPECT_FALSE(contains(gp, "title 'suspended_share'")) << e.path();
+    }
 
   const std::string index = read_text(dir / "rep/index.html");
   for (const FixtureRun& f : fixture_runs()) EXPECT_TRUE(contains(index, key_of(f))) << key_of(f);
