@@ -93,8 +93,8 @@ std::optional<Figure> time_series(Database& db, const StudyRun& run, const std::
       const auto it = index.find(one.name);
       if (it == index.end()) continue;
       for (const auto& [t, v] : series[one.name]) values.push_back(v);
-      plot += fmt::format("{}'{}.dat' index {} using 1:2 with lines lw 1.5 title '{}'", plot.empty() ? "plot " : ", ",
-                          stem, it->second, one.words);
+      plot += fmt::format("{}'{}.dat' index {} using 1:2 with lines lw 1.5 title {}", plot.empty() ? "plot " : ", ",
+                          stem, it->second, gnuplot_quote(one.words));
     }
     body += fmt::format("set ylabel '{}'\n", panel.ylabel);
     body += k + 1 == panels().size() ? "set xlabel 'time (s)'\n" : "unset xlabel\n";

@@ -181,6 +181,12 @@ TEST(Checkpoint, IsRefusedForAnotherSceneOrWhenDamaged) {
   EXPECT_EQ(checkpoint_mismatch(info, coupled_scene), "");
   EXPECT_NE(checkpoint_mismatch(info, std::string(coupled_scene) + "# another\n"), "");
   EXPECT_THROW(read_checkpoint(o.out_dir, "name: another"), CheckpointError);
+  // Another classification window: the classifier's frames so far are of the old one.
+  SimOptions other = o;
+  other.stop_at = std::numeric_limits<double>::infinity();
+  other.restart_dir = o.out_dir;
+  other.classify_from = 0.02;
+  EXPECT_THROW(run_scene(s, place_particles(s), other), CheckpointError);
   // One byte of the state flipped: the hash says so.
   const std::string path = checkpoint_path(o.out_dir);
   std::string bytes = file_text(path);

@@ -230,7 +230,19 @@ RunSummary run_study(const Study& study, const RunOptions& opt) {
       bool cancelled = false;
       try {
         write_scene_file(so.out_dir, c);
-        const SimResult r = run_scene(c.scene, place_particles(c.scene), so);
+        // A checkpoint the run cannot go on from (written with another
+        // classification window) is dropped: the case starts at t = 0.
+        const auto run_case = [&] {
+          try {
+            return run_scene(c.scene, place_particles(c.scene), so);
+          } catch (const CheckpointError&) {
+            if (so.restart_dir.empty()) throw;
+            remove_checkpoint(so.out_dir);
+            so.restart_dir.clear();
+            return run_scene(c.scene, place_particles(c.scene), so);
+          }
+        };
+        const SimResult r = run_case();
         cancelled = r.cancelled && !r.stopped;
         result.status = r.unstable ? "unstable" : r.stopped ? "stopped" : "done";
         result.message = r.reason;

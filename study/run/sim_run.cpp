@@ -285,7 +285,10 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
     sim.checkpoint(a);
     bool have[4] = {classifier.has_value(), impact_probe.has_value(), slip_probe.has_value(), vtk != nullptr};
     for (bool& h : have) a.io(h);
-    if (a.loading() && (have[0] != classifier.has_value() || have[3] != (vtk != nullptr)))
+    double from = opt.classify_from.value_or(-1.0);  // the classifier's window: its frames so far are of it
+    a.io(from);
+    if (a.loading() && (have[0] != classifier.has_value() || have[3] != (vtk != nullptr) ||
+                        from != opt.classify_from.value_or(-1.0)))
       throw CheckpointError("the checkpoint was written with other outputs or another classification window");
     if (classifier) classifier->checkpoint(a);
     if (impact_probe) impact_probe->checkpoint(a);
