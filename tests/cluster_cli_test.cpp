@@ -177,6 +177,10 @@ TEST(Pieces, SimStoppedGoesOnWithRestart) {
   const Result refused = dir.run("sim " + shell_quote(changed) + " --restart other --out other --quiet");
   EXPECT_EQ(refused.code, 2);
   EXPECT_TRUE(contains(refused.err, "another scene")) << refused.err;
+  dir.write("other/checkpoint.bin", "not a checkpoint");
+  const Result damaged = dir.run("sim " + shell_quote(scene) + " --restart other --out other --quiet");
+  EXPECT_EQ(damaged.code, 2);
+  EXPECT_TRUE(contains(damaged.err, "is not a pneumap checkpoint")) << damaged.err;
 }
 
 // SIGTERM (Slurm at a time limit) stops a sweep's cases as `stopped`, each

@@ -14,6 +14,7 @@
 
 #include "db/database.hpp"
 #include "engine/initial.hpp"
+#include "engine/state_archive.hpp"
 #include "pneumap/version.hpp"
 #include "reports/gnuplot.hpp"
 #include "reports/report.hpp"
@@ -63,6 +64,8 @@ int main(int argc, char** argv) {
   } catch (const pneumap::ReportInputError& e) {
     return error(e, exit_bad_input);
   } catch (const pneumap::DatabaseError& e) {
+    return error(e, exit_bad_input);
+  } catch (const pneumap::CheckpointError& e) {  // sim --restart: damaged, or of another window
     return error(e, exit_bad_input);
   } catch (const std::exception& e) {
     return error(e, exit_other);
