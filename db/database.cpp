@@ -156,6 +156,11 @@ Statement& bind_case(Statement& s, int first, const RunRow& r) {
       .bind(first + 6, r.scene);
 }
 
+// A run that has an outcome recorded: the statuses finish() writes.
+bool recorded(const std::string& status) {
+  return status == "done" || status == "failed" || status == "unstable" || status == "stopped";
+}
+
 // Removes what a run recorded (its metrics, labels, series and snapshot),
 // before it is recorded anew or run again.
 void clear_results(sqlite3* db, std::int64_t run_id) {
@@ -313,7 +318,7 @@ void Database::release(std::int64_t run_id) {
 }
 
 void Database::finish(std::int64_t run_id, const RunResult& r) {
-  if (r.status != "done" && r.status != "failed" && r.status != "unstable" && r.status != "stopped")
+  if (!recorded(r.status))
     throw DatabaseError("a finished run is done, failed, unstable or stopped, not " + r.status);
   Transaction t(db_);
   clear_results(db_, run_id);
@@ -474,15 +479,14 @@ MergeReport Database::merge_shard(const std::string& shard_path, const std::stri
           ++report.unchanged;
           continue;
         }
-        const bool recorded = st == "done" || st == "failed" || st == "unstable" || st == "stopped";
-        if (recorded && fin > finished) {  // ISO 8601 UTC times order as text
+        if (recorded(st) && fin > finished) {  // ISO 8601 UTC times order as text
           ++report.kept_newer;
           continue;
         }
       }
     }
     const std::string out_dir = runs.text(15);
-    const std::string dir = out_dir.empty() ? out_dir : output_prefix.empty() ? out_dir : output_prefix + "/" + out_dir;
+    const std::string dir = out_dir.empty() || output_prefix.empty() ? out_dir : output_prefix + "/" + out_dir;
     if (id == 0) {
       Statement(db_, "INSERT INTO runs(study_id, case_key) VALUES(?1, ?2)").bind(1, study_id).bind(2, key).run();
       id = sqlite3_last_insert_rowid(db_);

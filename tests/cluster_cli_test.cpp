@@ -283,3 +283,26 @@ TEST(Reruns, RerunAndForgetRunTheChosenCasesAgainInTheSameDatabase) {
 
 }  // namespace
 }  // namespace pneumap::test
+
+namespace pneumap::test {
+namespace {
+
+// A checkpoint in a case's folder that the case cannot go on from (here:
+// written for another scene) is dropped, and the case runs from t = 0.
+TEST(Pieces, SweepStartsAgainFromZeroPastACheckpointOfAnotherScene) {
+  TempDir dir;
+  dir.write("base.yaml", base_scene);
+  const std::string other = dir.write("other.yaml", std::string(base_scene) + "contact: {friction: 0.1}\n");
+  const std::string study = dir.write("study.yaml", "study: stale\nscene: base.yaml\nsweep: {particles.seed: [1]}\n");
+  ASSERT_EQ(dir.run("sim " + shell_quote(other) + " --out 'results/stale/particles.seed=1' --quiet --stop-at 0.01").code, 1);
+  ASSERT_TRUE(fs::exists(dir / "results/stale/particles.seed=1/checkpoint.bin"));
+  const Result r = dir.run("run " + shell_quote(study) + " -j 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(r.err, "1 done, 0 unstable, 0 failed this time, 0 already recorded")) << r.err;
+  EXPECT_FALSE(contains(r.err, "went on from a checkpoint")) << r.err;
+  EXPECT_EQ(read_json(dir / "results/stale/particles.seed=1/summary.json").get("restarted_from"), nullptr);
+  EXPECT_FALSE(fs::exists(dir / "results/stale/particles.seed=1/checkpoint.bin"));
+}
+
+}  // namespace
+}  // namespace pneumap::test

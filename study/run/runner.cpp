@@ -75,20 +75,11 @@ void add_classification(const Classification& c, RunResult& result) {
     if (std::isfinite(p.value)) result.series.push_back({p.name, p.t, p.value});
 }
 
-// Whether the case goes on from the checkpoint in its folder: one written
-// by this build for this scene. A checkpoint that cannot be used is
-// removed (the case starts again at t = 0 and will write its own).
-bool usable_checkpoint(const std::string& dir, const std::string& scene) {
-  if (!has_checkpoint(dir)) return false;
-  try {
-    if (checkpoint_mismatch(read_checkpoint_info(dir), scene).empty()) return true;
-  } catch (const CheckpointError&) {
-  }
-  remove_checkpoint(dir);
-  return false;
-}
-
 }  // namespace
+
+std::string study_db_path(const Study& study, const std::string& db_path) {
+  return db_path.empty() ? (fs::path("results") / (study.name + ".sqlite")).string() : db_path;
+}
 
 int usable_cores() {
   cpu_set_t set;
@@ -130,7 +121,7 @@ std::int64_t record_study(Database& db, const Study& study, const std::string& o
 
 RunSummary run_study(const Study& study, const RunOptions& opt) {
   RunSummary summary;
-  summary.db_path = opt.db_path.empty() ? (fs::path("results") / (study.name + ".sqlite")).string() : opt.db_path;
+  summary.db_path = study_db_path(study, opt.db_path);
   if (const fs::path dir = fs::path(summary.db_path).parent_path(); !dir.empty()) fs::create_directories(dir);
   const fs::path out_root = fs::path(summary.db_path).parent_path() / study.name;
 
@@ -217,21 +208,22 @@ RunSummary run_study(const Study& study, const RunOptions& opt) {
       so.quiet = true;
       so.stop = opt.stop;
       so.scene_text = scene_text_of(c);
-      if (usable_checkpoint(so.out_dir, so.scene_text)) so.restart_dir = so.out_dir;
+      if (has_checkpoint(so.out_dir)) so.restart_dir = so.out_dir;
       so.classify_from = study.classify_from ? *study.classify_from : default_classify_from(c.scene);
       // The last cases to start take the cores that no other case of this
       // sweep uses (a study of one case runs it on all of them).
       const int others = running.load();
       int pending = 0;
       for (const auto& [status, n] : db.status_counts(study_id))
-        if (status == "pending") pending += n;
+        if (status == "pending" || status == "stopped") pending += n;  // what claim_next takes
       so.threads = pending == 0 ? std::max(1, cores - others) : 1;
       ++running;
       bool cancelled = false;
       try {
         write_scene_file(so.out_dir, c);
-        // A checkpoint the run cannot go on from (written with another
-        // classification window) is dropped: the case starts at t = 0.
+        // A checkpoint the run cannot go on from (of another build, scene
+        // or classification window, or damaged) is dropped: the case
+        // starts again at t = 0 and will write its own.
         const auto run_case = [&] {
           try {
             return run_scene(c.scene, place_particles(c.scene), so);

@@ -51,6 +51,9 @@ struct RunSummary {
 
 RunSummary run_study(const Study& study, const RunOptions& options);
 
+// A study's database: the one given, or results/<study>.sqlite.
+std::string study_db_path(const Study& study, const std::string& db_path);
+
 // The cores this process may run on (its CPU affinity: what taskset or
 // Slurm's binding leave it), at least 1.
 int usable_cores();

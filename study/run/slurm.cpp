@@ -26,10 +26,6 @@ std::string shell_word(const std::string& s) {
   return q + "'";
 }
 
-std::string default_db(const Study& study, const std::string& db) {
-  return db.empty() ? (fs::path("results") / (study.name + ".sqlite")).string() : db;
-}
-
 // The job name Slurm shows for the study's tasks and merge.
 std::string job_name(const Study& study) { return "pneumap-" + study.name; }
 
@@ -90,7 +86,7 @@ void merge_shards(const std::vector<std::string>& shards, const std::string& db_
 }
 
 SlurmPlan plan_slurm(const Study& study, const SlurmOptions& opt) {
-  const std::string db_path = default_db(study, opt.db_path);
+  const std::string db_path = study_db_path(study, opt.db_path);
   if (const fs::path dir = fs::path(db_path).parent_path(); !dir.empty()) fs::create_directories(dir);
   SlurmPlan plan;
   const fs::path dir = fs::absolute(fs::path(db_path)).parent_path() / (study.name + ".slurm");
@@ -110,15 +106,16 @@ SlurmPlan plan_slurm(const Study& study, const SlurmOptions& opt) {
   std::set<std::string> to_run;
   for (const auto& [key, status] : statuses)
     if (status == "pending" || status == "failed" || status == "stopped") to_run.insert(key);
-  for (const StudyCase& c : study.cases)  // in the study's order
-    if (to_run.count(c.key)) plan.keys.push_back(c.key);
-  if (plan.keys.empty()) return plan;
-
-  // Each case resolved into its folder before anything is submitted.
-  for (const StudyCase& c : study.cases)
-    if (to_run.count(c.key)) write_scene_file((shards / study.name / folder_of(c.key)).string(), c);
+  // In the study's order, each case resolved into its folder before
+  // anything is submitted.
   std::string cases;
-  for (const std::string& key : plan.keys) cases += folder_of(key) + "\t" + key + "\n";
+  for (const StudyCase& c : study.cases)
+    if (to_run.count(c.key)) {
+      plan.keys.push_back(c.key);
+      write_scene_file((shards / study.name / folder_of(c.key)).string(), c);
+      cases += folder_of(c.key) + "\t" + c.key + "\n";
+    }
+  if (plan.keys.empty()) return plan;
   write_text(dir / "cases.txt", cases, false);
 
   const std::string binary = opt.pneumap.empty() ? fs::read_symlink("/proc/self/exe").string() : opt.pneumap;
@@ -183,7 +180,7 @@ int submit_to_slurm(const Study& study, const SlurmOptions& opt) {
     }
   }
   const SlurmPlan plan = plan_slurm(study, opt);
-  const std::string db_path = default_db(study, opt.db_path);
+  const std::string db_path = study_db_path(study, opt.db_path);
   if (plan.keys.empty()) {
     std::fprintf(stderr, "%s: every case is recorded in %s; nothing to submit\n", study.name.c_str(), db_path.c_str());
     return 0;
