@@ -105,6 +105,8 @@ std::optional<Figure> phase_diagram(const ReportStudy& study, bool horizontal, c
   }
   write_file(dir, stem + ".dat", blocks.data);
 
+  const auto open = std::count_if(runs.begin(), runs.end(), [](const StudyRun* r) { return still_to_run(*r); });
+  const std::string waiting = open > 0 ? fmt::format(" ({} still to run)", open) : "";
   const std::string body = fmt::format(
       "set title {}\n"
       "set xlabel 'solids loading (volume fraction / 0.65)'\n"
@@ -116,7 +118,7 @@ std::optional<Figure> phase_diagram(const ReportStudy& study, bool horizontal, c
       "set size ratio 0.8\n"
       "set style ellipse units xx\n"
       "{}\n",
-      gnuplot_quote(fmt::format("{}: {} pipe, {} runs", study.name, orientation, runs.size())),
+      gnuplot_quote(fmt::format("{}: {} pipe, {} runs{}", study.name, orientation, runs.size(), waiting)),
       number(a.front() - 0.5 * sa), number(a.back() + 0.5 * sa), number(u.front() - 0.5 * su),
       number(u.back() + 0.5 * su), tics(a), tics(u), blocks.plot);
   write_file(dir, stem + ".gp",

@@ -60,13 +60,41 @@ std::string figure_html(const std::string& study_dir, const Figure& f, bool thum
                      html(f.title), html(base), html(f.title), html(f.caption), links, table);
 }
 
+// A sweep in progress: what is finished, what is not, and that the figures
+// show the finished runs only. Nothing for a finished sweep.
+std::string progress_html(const std::vector<StudyRun>& runs) {
+  std::map<std::string, std::vector<std::string>> waiting;  // status -> case keys
+  for (const StudyRun& r : runs)
+    if (still_to_run(r)) waiting[r.status].push_back(r.case_key.empty() ? "base" : r.case_key);
+  if (waiting.empty()) return {};
+  std::size_t open = 0;
+  std::string lists;
+  const std::pair<const char*, const char*> said[] = {
+      {"running", "running now"},
+      {"stopped", "stopped, to go on from its checkpoint at the next <code>pneumap run</code>"},
+      {"pending", "pending"}};
+  for (const auto& [status, words] : said) {
+    const auto it = waiting.find(status);
+    if (it == waiting.end()) continue;
+    open += it->second.size();
+    std::string keys;
+    for (const std::string& k : it->second) keys += (keys.empty() ? "" : ", ") + fmt::format("<code>{}</code>", html(k));
+    lists += fmt::format("<li>{} {}: {}</li>\n", it->second.size(), words, keys);
+  }
+  return fmt::format("<div class=\"progress\"><p><b>Sweep in progress: {} of {} runs finished, {} still to run.</b> "
+                     "The figures show the finished runs (the phase diagram marks the others \"still to run\"); "
+                     "run <code>pneumap report</code> again to bring them up to date.</p>\n<ul>\n{}</ul></div>\n",
+                     runs.size() - open, runs.size(), open, lists);
+}
+
 const char* style_sheet =
     "body{font-family:sans-serif;margin:2em;max-width:1600px;color:#222}"
     "table{border-collapse:collapse;font-size:90%}td,th{border:1px solid #ccc;padding:3px 7px;text-align:left}"
     "th{background:#f0f0f0}td.num{text-align:right}tr.differs td{background:#fde8e8}tr.agrees td{background:#e8f6e8}"
     "figure{margin:1em 0}figure img{max-width:100%;border:1px solid #eee}"
     "figure.thumb{display:inline-block;width:300px;vertical-align:top;margin:0.5em}figure.thumb img{width:300px}"
-    "figcaption{font-size:85%;color:#555}pre{background:#f7f7f7;padding:1em;overflow:auto}";
+    "figcaption{font-size:85%;color:#555}pre{background:#f7f7f7;padding:1em;overflow:auto}"
+    "div.progress{background:#fff6dd;border:1px solid #e0c060;padding:0 1em;margin:1em 0}";
 
 }  // namespace
 
@@ -118,6 +146,7 @@ ReportSummary write_report(const ReportOptions& opt) {
     const std::string dir = (fs::path(opt.out_dir) / study_dir).string();
     ++summary.studies;
     summary.runs += static_cast<int>(study.runs.size());
+    summary.still_to_run += static_cast<int>(std::count_if(study.runs.begin(), study.runs.end(), still_to_run));
 
     // The figures: drawn as they are written.
     std::vector<Figure> main_figures, series_figures;
@@ -133,9 +162,12 @@ ReportSummary write_report(const ReportOptions& opt) {
     for (bool horizontal : {true, false})
       if (auto f = label_over_time(study, rec.spec, db_dir, horizontal, dir)) draw(*f, main_figures);
     if (auto f = stability_map(study, dir)) draw(*f, main_figures);
-    if (auto f = error_vs_runtime(db, study, rec.spec, dir, peers)) draw(*f, main_figures);
+    const std::optional<Figure> error_plot = error_vs_runtime(db, study, rec.spec, dir, peers);
+    if (error_plot) draw(*error_plot, main_figures);
     for (bool horizontal : {true, false})
-      if (auto f = snapshot_panels(db, study, horizontal, dir)) draw(*f, main_figures);
+      if (auto f = snapshot_panels(db, study, horizontal, dir,
+                                   opt.snapshot_colour == "speed" ? SnapshotColour::speed : SnapshotColour::regime))
+        draw(*f, main_figures);
     std::map<std::int64_t, std::string> series_of;
     for (const StudyRun& r : study.runs)
       if (auto f = time_series(db, r, dir)) {
@@ -158,12 +190,13 @@ ReportSummary write_report(const ReportOptions& opt) {
     contents += fmt::format("<li><a href=\"#{0}\">{0}</a></li>\n", html(rec.name));
     body += fmt::format("<h2 id=\"{0}\">Study {0}</h2>\n<p>{1} runs: {2}. Database <code>{3}</code>, study recorded {4}.</p>\n",
                         html(rec.name), study.runs.size(), statuses, html(opt.db_path), html(rec.created));
+    body += progress_html(study.runs);
     body += expected > 0 ? fmt::format("<p><b>Agreement with the expected labels: {} of {} runs</b> "
                                        "(a run without a label, unstable or failed, does not agree).</p>\n",
                                        agree, expected)
                          : std::string("<p>The study has no expected labels.</p>\n");
 
-    body += "<table>\n<tr><th>case</th><th>pipe</th><th>U (m/s)</th><th>loading</th><th>particles</th><th>regime</th>"
+    body += "<table class=\"runs\">\n<tr><th>case</th><th>pipe</th><th>U (m/s)</th><th>loading</th><th>particles</th><th>regime</th>"
             "<th>confidence</th><th>expected</th><th>agrees</th><th>wall s</th><th>status</th><th>run folder</th>"
             "<th>series</th></tr>\n";
     for (const StudyRun& r : study.runs) {
@@ -179,14 +212,15 @@ ReportSummary write_report(const ReportOptions& opt) {
           r.regime.empty() ? "-" : fmt::format("{:.2f}", r.confidence),
           has_expected ? fmt::format("{}<br><small>{}</small>", html(r.expected), html(r.expected_source)) : "-",
           has_expected ? (agrees ? "yes" : "no") : "-",
-          r.status == "pending" || r.status == "running" ? "-" : fmt::format("{:.1f}", r.wall_seconds),
+          still_to_run(r) ? "-" : fmt::format("{:.1f}", r.wall_seconds),
           html(r.status + (r.message.empty() ? "" : ": " + r.message)), html(r.output_dir.empty() ? "-" : r.output_dir),
           series == series_of.end() ? "-" : fmt::format("<a href=\"{}.svg\">plot</a>", html(series->second)));
     }
     body += "</table>\n";
     for (const Figure& f : main_figures) body += figure_html(study_dir, f, false);
-    body += "<h3>Error against run time</h3>\n<p>No convergence study (runs of one case at several time steps or "
-            "cell sizes with their errors) is in this database, so there is no error-against-run-time plot.</p>\n";
+    if (!error_plot)
+      body += "<h3>Error against run time</h3>\n<p>This study is no convergence study (runs of one case at several "
+              "time steps or cell sizes with their errors), so it has no error-against-run-time plot.</p>\n";
     if (!series_figures.empty()) {
       body += "<h3>Time series per run</h3>\n";
       for (const Figure& f : series_figures) body += figure_html(study_dir, f, true);

@@ -25,10 +25,14 @@ struct ReportOptions {
   // Other codes' runs of a convergence study's scene, drawn on its error
   // against run time (reports/error_vs_runtime.hpp); "" = none.
   std::string peers;
+  // The snapshot panels' particles: "regime" (the run's colour, as in every
+  // figure) or "speed" (each particle's speed on one scale).
+  std::string snapshot_colour = "regime";
 };
 
 struct ReportSummary {
   int studies = 0, runs = 0, figures = 0;
+  int still_to_run = 0;  // runs of a sweep in progress (pending, running, stopped)
   std::string index;  // path of index.html
 };
 

@@ -27,7 +27,8 @@ const std::vector<RegimeStyle>& regime_styles() {
   static const std::vector<RegimeStyle> styles = {
       {"dispersed", 7, 6, "#1f77b4"},   {"plug", 5, 4, "#d62728"},       {"homogeneous", 7, 6, "#17becf"},
       {"stratified", 9, 8, "#2ca02c"},  {"dunes", 11, 10, "#ff7f0e"},    {"slug", 13, 12, "#8c564b"},
-      {"unclassified", 2, 2, "#7f7f7f"}, {"unstable", 3, 3, "#9467bd"}, {"no result", 1, 1, "#bbbbbb"},
+      {"unclassified", 2, 2, "#7f7f7f"}, {"unstable", 3, 3, "#9467bd"}, {"still to run", 14, 14, "#aaaaaa"},
+      {"no result", 1, 1, "#bbbbbb"},
   };
   return styles;
 }
@@ -39,8 +40,11 @@ const RegimeStyle& style_of_regime(const std::string& regime) {
   return regime_styles().back();
 }
 
+bool still_to_run(const StudyRun& r) { return r.status == "pending" || r.status == "running" || r.status == "stopped"; }
+
 const RegimeStyle& style_of(const StudyRun& r) {
   if (!r.regime.empty()) return style_of_regime(r.regime);
+  if (still_to_run(r)) return style_of_regime("still to run");
   return style_of_regime(r.status == "unstable" ? "unstable" : "");
 }
 

@@ -34,9 +34,13 @@ struct RegimeStyle {
 };
 
 // The regimes in legend order, then "unclassified" and the runs without a
-// label ("unstable", "no result").
+// label ("unstable", "still to run" of a sweep in progress, "no result").
 const std::vector<RegimeStyle>& regime_styles();
-// The style of a run: its regime, or "unstable" / "no result" by status.
+// A run of a sweep in progress: pending, running, or stopped (it goes on
+// at the next `pneumap run`).
+bool still_to_run(const StudyRun& r);
+// The style of a run: its regime, or "unstable" / "still to run" / "no
+// result" by status.
 const RegimeStyle& style_of(const StudyRun& r);
 const RegimeStyle& style_of_regime(const std::string& regime);  // "" -> "no result"
 

@@ -9,7 +9,16 @@
 
 namespace pneumap {
 
-std::optional<Figure> snapshot_panels(Database& db, const ReportStudy& study, bool horizontal, const std::string& dir) {
+namespace {
+
+// A perceptually even scale from slow (dark blue) to fast (yellow).
+const char* speed_palette = "set palette defined (0 '#30123b', 1 '#3e6fd8', 2 '#1ac7c2', 3 '#a4fc3c', 4 '#fbb938', 5 '#e3440a')\n";
+
+}  // namespace
+
+std::optional<Figure> snapshot_panels(Database& db, const ReportStudy& study, bool horizontal, const std::string& dir,
+                                      SnapshotColour colour) {
+  const bool by_speed = colour == SnapshotColour::speed;
   const std::string orientation = horizontal ? "horizontal" : "vertical";
   const std::string stem = "snapshots-" + orientation;
   struct Panel {
@@ -20,15 +29,22 @@ std::optional<Figure> snapshot_panels(Database& db, const ReportStudy& study, bo
     std::size_t particles;
   };
   std::vector<Panel> panels;
+  double top_speed = 0;  // m/s, over every panel: one scale for all
   for (std::size_t k = 0; k < study.runs.size(); ++k) {
     const StudyRun& r = study.runs[k];
     if ((r.orientation != "vertical") != horizontal) continue;
     const Snapshot snap = db.run_snapshot(r.id);
     if (snap.particles.empty()) continue;
     // Lying pipes: x along, y across. Standing pipes: across, then up.
-    std::string rows = fmt::format("# {} at t = {} s: {} particles\n", r.case_key, number(snap.t), snap.particles.size());
-    for (const SnapshotParticle& p : snap.particles)
-      rows += horizontal ? fmt::format("{:.6g} {:.6g}\n", p.x, p.y) : fmt::format("{:.6g} {:.6g}\n", p.y, p.x);
+    std::string rows = fmt::format("# {} at t = {} s: {} particles; columns: {}, speed (m/s)\n", r.case_key,
+                                   number(snap.t), snap.particles.size(),
+                                   horizontal ? "x along, y across (m)" : "y across, x up (m)");
+    for (const SnapshotParticle& p : snap.particles) {
+      const double speed = std::hypot(p.vx, p.vy);
+      top_speed = std::max(top_speed, speed);
+      rows += horizontal ? fmt::format("{:.6g} {:.6g} {:.4g}\n", p.x, p.y, speed)
+                         : fmt::format("{:.6g} {:.6g} {:.4g}\n", p.y, p.x, speed);
+    }
     const std::string name = "snapshots/" + file_stem(r.case_key) + ".dat";
     write_file(dir, name, rows);
     panels.push_back({&r, study.pipes[k], name, snap.t, snap.particles.size()});
@@ -42,16 +58,26 @@ std::optional<Figure> snapshot_panels(Database& db, const ReportStudy& study, bo
   // the left (standing).
   const int along = 1500;
   const int title_px = horizontal ? 22 : 48, gap = horizontal ? 10 : 40, edge = 20;
+  const int bar_px = by_speed ? 110 : 0;  // room on the right for the speed scale
   std::vector<int> across(n);
   int stacked = gap;
   for (int k = 0; k < n; ++k) {
     across[k] = std::max(8, static_cast<int>(std::lround(panels[k].pipe.diameter * along / panels[k].pipe.length)));
     stacked += across[k] + gap + (horizontal ? title_px : 0);
   }
-  const int width = horizontal ? along + 2 * edge : stacked;
+  const int width = (horizontal ? along + 2 * edge : stacked) + bar_px;
   const int height = horizontal ? stacked : along + title_px + 2 * edge;
   auto body = [&](bool svg) {
     std::string b = "set multiplot\nunset key\nunset xtics\nunset ytics\nset style fill solid 1.0 noborder\n";
+    if (by_speed) {
+      // One speed scale for every panel, drawn once at the right.
+      const double bar_x = width - bar_px + 20, bar_y = edge, bar_h = height - 2 * edge - title_px;
+      b += speed_palette;
+      b += fmt::format("set cbrange [0:{}]\nset cblabel 'particle speed (m/s)'\nset cbtics\n"
+                       "set colorbox vertical user origin screen {:.5f},{:.5f} size screen {:.5f},{:.5f}\n",
+                       number(top_speed > 0 ? top_speed : 1.0), bar_x / width, bar_y / height, 18.0 / width,
+                       bar_h / height);
+    }
     int offset = gap;  // pixels used by the panels before this one
     for (int k = 0; k < n; ++k) {
       const Panel& p = panels[k];
@@ -77,17 +103,19 @@ std::optional<Figure> snapshot_panels(Database& db, const ReportStudy& study, bo
           "set object 1 rectangle from 0,0 to {},{} fillstyle empty border lc rgb '#444444' lw 1 behind\n",
           x0 / width, x1 / width, y0 / height, y1 / height, title, horizontal ? 10 : 9, number(w), number(h),
           number(w), number(h));
-      b += svg ? fmt::format("plot '{}' using 1:2 with points pt 7 ps {:.4f} lc rgb '{}'\n", p.data,
-                             radius * px_per_m / svg_point_radius_px, style_of(r).colour)
-               : fmt::format("plot '{}' using 1:2:({}) with circles lc rgb '{}'\n", p.data, number(radius),
-                             style_of(r).colour);
+      if (by_speed && k > 0) b += "unset colorbox\n";
+      const std::string ink = by_speed ? std::string("lc palette") : fmt::format("lc rgb '{}'", style_of(r).colour);
+      b += svg ? fmt::format("plot '{}' using 1:2{} with points pt 7 ps {:.4f} {}\n", p.data, by_speed ? ":3" : "",
+                             radius * px_per_m / svg_point_radius_px, ink)
+               : fmt::format("plot '{}' using 1:2:({}){} with circles {}\n", p.data, number(radius),
+                             by_speed ? ":3" : "", ink);
     }
     return b + "unset multiplot";
   };
   write_file(dir, stem + ".gp",
              fmt::format("# Snapshots of the {} runs of study {} at their last recorded frame, drawn by\n"
                          "# `gnuplot {}.gp` in this folder. Written by pneumap report; restyle freely.\n"
-                         "# Data: snapshots/CASE.dat (x y of each particle centre, metres).\n",
+                         "# Data: snapshots/CASE.dat (each particle centre in metres, and its speed in m/s).\n",
                          orientation, study.name, stem) +
                  both_terminals(stem, width, height, body(false), body(true)));
   Figure f;
@@ -95,8 +123,11 @@ std::optional<Figure> snapshot_panels(Database& db, const ReportStudy& study, bo
   f.data = "snapshots/";
   f.title = fmt::format("Snapshots, {} pipe", orientation);
   f.caption = fmt::format("The particles of each {} run at its last recorded frame, the pipe to scale ({} m x {} m), "
-                          "coloured by the run's regime.",
-                          orientation, number(panels.front().pipe.length), number(panels.front().pipe.diameter));
+                          "{}.",
+                          orientation, number(panels.front().pipe.length), number(panels.front().pipe.diameter),
+                          by_speed ? fmt::format("each particle coloured by its speed, one scale for all (0 to {} m/s)",
+                                                 shown(top_speed))
+                                   : std::string("coloured by the run's regime, as in every figure of this report"));
   return f;
 }
 

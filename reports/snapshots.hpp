@@ -12,8 +12,11 @@
 
 namespace pneumap {
 
+enum class SnapshotColour { regime, speed };
+
 // Writes DIR/snapshots-ORIENTATION.gp and one data file per case under
 // DIR/snapshots/; nullopt when no run of that orientation kept a frame.
-std::optional<Figure> snapshot_panels(Database& db, const ReportStudy& study, bool horizontal, const std::string& dir);
+std::optional<Figure> snapshot_panels(Database& db, const ReportStudy& study, bool horizontal, const std::string& dir,
+                                      SnapshotColour colour = SnapshotColour::regime);
 
 }  // namespace pneumap

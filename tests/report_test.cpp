@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fmt/format.h>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -48,7 +50,9 @@ std::string key_of(const FixtureRun& r) {
                      r.u, r.loading);
 }
 
-void make_fixture(const std::string& path) {
+// `finished` runs get their results (all by default); of the rest, the
+// first is left claimed (running) and the others pending: a sweep in progress.
+void make_fixture(const std::string& path, std::size_t finished = std::size_t(-1)) {
   Database db(path, Database::Mode::read_write);
   const auto study = db.ensure_study("fixture", "study: fixture\n");
   const std::vector<FixtureRun> runs = fixture_runs();
@@ -62,7 +66,9 @@ void make_fixture(const std::string& path) {
   db.add_pending_runs(study, rows);
   db.set_expected(study, expected);
   unsigned seed = 1;
-  while (const auto claimed = db.claim_next(study)) {
+  for (std::size_t n = 0; n <= finished; ++n) {
+    const auto claimed = db.claim_next(study);
+    if (!claimed || n == finished) break;  // the last claim stays running
     const FixtureRun& r = *std::find_if(runs.begin(), runs.end(), [&](auto& f) { return key_of(f) == claimed->case_key; });
     pneumap::RunResult result;
     result.status = r.status;
@@ -178,6 +184,125 @@ TEST(Report, DrawsEveryFigureWithItsDataAndAnIndex) {
   EXPECT_TRUE(contains(index, "stratified<br><small>fixture, Fig. 1</small>")) << "the expected label's source";
   EXPECT_FALSE(contains(index, "http://")) << "index.html must work offline";
   EXPECT_FALSE(contains(index, "https://")) << "index.html must work offline";
+}
+
+// The colour gnuplot gives the points titled `title` in a figure script.
+std::string colour_titled(const std::string& gp, const std::string& title) {
+  const std::string tail = "' title '" + title + "'";
+  const std::size_t at = gp.find(tail);
+  if (at == std::string::npos || at < 7) return "";
+  return gp.substr(at - 7, 7);  // lc rgb '#rrggbb' title '...'
+}
+
+TEST(Report, EachRegimeHasOneColourInEveryFigure) {
+  TempDir dir;
+  const std::string db = (dir / "fixture.sqlite").string();
+  make_fixture(db);
+  ASSERT_EQ(dir.run("report --db " + shell_quote(db) + " --out rep").code, 0);
+  const fs::path study = dir / "rep/fixture";
+  const std::string phase = read_text(study / "phase-horizontal.gp") + read_text(study / "phase-vertical.gp");
+  // Each snapshot panel is titled with its run's regime and drawn in that regime's colour.
+  int panels = 0;
+  for (const char* stem : {"snapshots-horizontal.gp", "snapshots-vertical.gp"}) {
+    const std::vector<std::string> lines = lines_of(read_text(study / stem));
+    std::string regime;
+    for (const std::string& line : lines) {
+      if (line.starts_with("set title")) {
+        regime.clear();
+        for (const char* r : {"stratified", "homogeneous", "dunes", "slug", "dispersed", "plug"})
+          if (contains(line, r)) regime = r;
+      }
+      if (!line.starts_with("plot") || regime.empty() || !contains(line, "with circles")) continue;
+      const std::string colour = colour_titled(phase, regime);
+      ASSERT_EQ(colour.size(), 7u) << regime << " is not in the phase diagrams' legend";
+      EXPECT_TRUE(contains(line, "lc rgb '" + colour + "'")) << regime << ": " << line;
+      ++panels;
+    }
+  }
+  EXPECT_EQ(panels, 10);  // every run with a frame (the PNG body; the SVG's are points)
+  // Distinct regimes, distinct colours.
+  std::set<std::string> colours;
+  for (const char* r : {"stratified", "homogeneous", "dunes", "slug", "dispersed", "plug"})
+    colours.insert(colour_titled(phase, r));
+  EXPECT_EQ(colours.size(), 6u);
+}
+
+TEST(Report, SnapshotsColouredBySpeedOnOneScale) {
+  TempDir dir;
+  const std::string db = (dir / "fixture.sqlite").string();
+  make_fixture(db);
+  const Result bad = dir.run("report --db " + shell_quote(db) + " --out rep --snapshot-colour velocity");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_TRUE(contains(bad.err, "--snapshot-colour")) << bad.err;
+  const Result r = dir.run("report --db " + shell_quote(db) + " --out rep --snapshot-colour speed");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const fs::path study = dir / "rep/fixture";
+  expect_png(study / "snapshots-horizontal.png");
+  const std::string gp = read_text(study / "snapshots-horizontal.gp");
+  EXPECT_TRUE(contains(gp, "set cblabel 'particle speed (m/s)'")) << gp.substr(0, 2000);
+  EXPECT_TRUE(contains(gp, ":3 with circles lc palette")) << gp.substr(0, 2000);
+  EXPECT_FALSE(contains(gp, "with circles lc rgb")) << "no panel in its regime's colour";
+  // The scale's top is the fastest particle of all panels: each file's third column is |v|.
+  double top = 0;
+  for (const auto& e : fs::directory_iterator(study / "snapshots")) {
+    if (!contains(e.path().filename().string(), "horizontal")) continue;
+    for (const std::string& line : lines_of(read_text(e.path()))) {
+      if (line.empty() || line[0] == '#') continue;
+      double x, y, speed;
+      ASSERT_EQ(std::sscanf(line.c_str(), "%lf %lf %lf", &x, &y, &speed), 3) << line;
+      top = std::max(top, speed);
+    }
+  }
+  ASSERT_GT(top, 0);
+  const std::size_t at = gp.find("set cbrange [0:");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_NEAR(std::stod(gp.substr(at + 15)), top, 1e-3 * top);  // the data's 4 significant digits
+}
+
+TEST(Report, ASweepInProgressDrawsWhatIsDoneAndSaysWhatIsNot) {
+  TempDir dir;
+  const std::string db = (dir / "fixture.sqlite").string();
+  make_fixture(db, 6);  // of 11: 6 finished, 1 running, 4 pending
+  const Result r = dir.run("report --db " + shell_quote(db) + " --out rep");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(r.err, "11 runs (5 still to run: drawn from the finished ones)")) << r.err;
+  const std::string index = read_text(dir / "rep/index.html");
+  EXPECT_TRUE(contains(index, "Sweep in progress: 6 of 11 runs finished, 5 still to run.")) << index.substr(0, 3000);
+  EXPECT_TRUE(contains(index, "<li>1 running now: <code>")) << index.substr(0, 3000);
+  EXPECT_TRUE(contains(index, "<li>4 pending: <code>")) << index.substr(0, 3000);
+  // Every run has its row in the table, finished or not.
+  const std::size_t table = index.find("<table class=\"runs\">");
+  ASSERT_NE(table, std::string::npos);
+  const std::string runs = index.substr(table, index.find("</table>", table) - table);
+  EXPECT_EQ(count_of(runs, "<tr"), 12u);  // the header and 11 runs
+  EXPECT_EQ(count_of(runs, "<td>pending</td>"), 4u);
+  EXPECT_EQ(count_of(runs, "<td>running</td>"), 1u);
+
+  // The figures draw the finished runs; the phase diagram marks the others.
+  std::size_t done = 0;
+  {
+    Database d(db, Database::Mode::read_only);
+    for (const pneumap::StudyRun& run : d.study_runs(d.studies().at(0).id)) done += run.status == "done";
+  }
+  const fs::path study = dir / "rep/fixture";
+  const std::string phase = read_text(study / "phase-horizontal.dat") + read_text(study / "phase-vertical.dat");
+  EXPECT_EQ(block_rows(read_text(study / "phase-horizontal.dat"), "this project: still to run") +
+                block_rows(read_text(study / "phase-vertical.dat"), "this project: still to run"),
+            5);
+  EXPECT_TRUE(contains(read_text(study / "phase-horizontal.gp") + read_text(study / "phase-vertical.gp"),
+                       "still to run)'"))
+      << "the title counts them";
+  std::size_t snapshots = 0, series = 0;
+  for (const auto& e : fs::directory_iterator(study / "snapshots")) snapshots += e.path().extension() == ".dat";
+  for (const auto& e : fs::directory_iterator(study / "series")) series += e.path().extension() == ".png";
+  EXPECT_EQ(snapshots, done);
+  EXPECT_EQ(series, done);
+
+  // Finished, the same report says nothing of progress.
+  const std::string full = (dir / "full.sqlite").string();
+  make_fixture(full);
+  ASSERT_EQ(dir.run("report --db " + shell_quote(full) + " --out rep2").code, 0);
+  EXPECT_FALSE(contains(read_text(dir / "rep2/index.html"), "in progress"));
 }
 
 TEST(Report, OneStudyOnlyAndUnknownStudies) {
