@@ -152,7 +152,7 @@ std::optional<Figure> sensitivity_panels(Database& db, const ReportStudy& study,
   const int n = static_cast<int>(variants.size());
   const std::string body = fmt::format(
       "set multiplot layout 1,{} title {}\n"
-      "set xlabel 'solids loading'\nset ylabel 'gas velocity (m/s)'\n"
+      "set xlabel 'solids loading (volume fraction / 0.65)'\nset ylabel 'gas velocity (m/s)'\n"
       "set xrange [{}:{}]\nset yrange [{}:{}]\n"
       "set grid lc rgb '#dddddd'\nset key below horizontal font ',8'\n"
       "{}unset multiplot\n",
