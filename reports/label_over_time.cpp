@@ -116,7 +116,7 @@ std::optional<Figure> label_over_time(const ReportStudy& study, const std::strin
       number(t0), number(t1 > t0 ? t1 : t0 + 1), n + 0.6, ytics);
   if (const std::optional<double> from = study_classify_from(spec))
     body += fmt::format("set arrow from {0},graph 0 to {0},graph 1 nohead lw 2 dt 2 lc rgb '#000000'\n"
-                        "set label 'classify.from' at {0},graph 1 offset -2,0.7 font ',8'\n",
+                        "set tmargin 4\nset label 'classify.from' at {0},graph 1 left offset 0.4,0.6 font ',8'\n",
                         number(*from));
   body += fmt::format("plot '{}.dat' using 2:1:3:(0.4):4 with boxxyerror lc rgb variable notitle", stem);
   for (const RegimeStyle& s : regime_styles())

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <regex>
@@ -246,6 +247,46 @@ TEST(Cli, CheckChosenDtIsTheDtSimRuns) {
   ASSERT_TRUE(chosen) << c.out;
   ASSERT_EQ(dir.run("sim " + scene + " --out out --quiet").code, 0);
   EXPECT_NEAR(number_of(read_json(dir / "out/summary.json"), "dt"), *chosen, 1e-3 * *chosen);
+}
+
+// A study file given to check: every case validated as `run` would, one
+// row of figures per case, each case's dt the one its scene alone gets.
+TEST(Cli, CheckOnAStudyChecksEveryCase) {
+  TempDir dir;
+  dir.write("scene.yaml", small_scene());
+  const std::string study = dir.write("s.yaml", "study: s\nscene: scene.yaml\nsweep:\n  contact.stiffness: [1000, 4000]\n");
+  const Result r = dir.run("check " + shell_quote(study));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "study: s (")) << r.out;
+  EXPECT_TRUE(contains(r.out, "2 cases, all valid")) << r.out;
+  const std::vector<std::string> lines = lines_of(r.out);
+  ASSERT_GE(lines.size(), 4u) << r.out;
+  EXPECT_TRUE(contains(lines[1], "critical dt (s)")) << r.out;
+  std::vector<double> dts;
+  for (const char* k : {"1000", "4000"}) {
+    const auto row = std::find_if(lines.begin(), lines.end(),
+                                  [&](const std::string& l) { return l.starts_with(std::string("contact.stiffness=") + k); });
+    ASSERT_NE(row, lines.end()) << r.out;
+    std::istringstream columns(*row);
+    std::vector<std::string> c{std::istream_iterator<std::string>(columns), std::istream_iterator<std::string>()};
+    ASSERT_EQ(c.size(), 8u) << *row;  // case particles loading collision critical dt steps fluid
+    // The dt column is what check gives for that case's scene alone (printed to 4 digits).
+    const std::string scene = dir.write(std::string("case") + k + ".yaml",
+                                        small_scene(std::string("contact:\n  friction: 0.3\n  stiffness: ") + k + "\n"));
+    const Result one = dir.run("check " + shell_quote(scene));
+    ASSERT_EQ(one.code, 0) << one.err;
+    const auto dt = check_seconds(one.out, "chosen dt");
+    ASSERT_TRUE(dt) << one.out;
+    EXPECT_NEAR(std::stod(c[5]), *dt, 1e-3 * *dt) << *row;
+    dts.push_back(*dt);
+  }
+  EXPECT_LT(dts[1], dts[0]) << "a stiffer spring, a shorter collision, a shorter dt";
+  // A bad case: exit 2, the file, the line and the key, as run says.
+  const std::string bad = dir.write("bad.yaml", "study: b\nscene: scene.yaml\nsweep:\n  contact.stiffness: [1000, -5]\n");
+  const Result b = dir.run("check " + shell_quote(bad));
+  EXPECT_EQ(b.code, 2);
+  EXPECT_TRUE(contains(b.err, "bad.yaml:4")) << b.err;
+  EXPECT_TRUE(contains(b.err, "sweep.contact.stiffness")) << b.err;
 }
 
 // ---------------------------------------------------------------------------

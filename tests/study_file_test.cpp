@@ -214,6 +214,8 @@ TEST_F(StudyFile, FinestReferencesNeedOneAtATime) {
 TEST(ShippedStudies, LoadWithThePapersExpectations) {
   const Study quick = load_study(PNEUMAP_SOURCE_DIR "/studies/quick.yaml");
   EXPECT_EQ(quick.cases.size(), 4u);
+  EXPECT_EQ(quick.expect.size(), 4u);  // the paper's label at each of the main job's cases
+  for (const auto& c : quick.cases) EXPECT_EQ(c.scene.pipe.orientation, Orientation::vertical);
   const Study horizontal = load_study(PNEUMAP_SOURCE_DIR "/studies/paper-horizontal.yaml");
   const Study vertical = load_study(PNEUMAP_SOURCE_DIR "/studies/paper-vertical.yaml");
   EXPECT_EQ(horizontal.cases.size(), 8u);

@@ -1,0 +1,55 @@
+#include "study/input/study_check_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <vector>
+#include <yaml-cpp/yaml.h>
+
+#include "engine/simulation.hpp"
+#include "engine/stability.hpp"
+#include "study/input/yaml_input.hpp"
+
+namespace pneumap {
+
+bool is_study_file(const std::string& path) {
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    return root.IsMap() && root["study"];
+  } catch (const YAML::Exception&) {
+    return false;  // the scene reader says what is wrong with it
+  }
+}
+
+std::string study_check_report(const Study& study) {
+  std::vector<std::vector<std::string>> rows = {{"case", "particles", "loading", "collision time (s)", "critical dt (s)",
+                                                 "dt (s)", "steps", "fluid dt (s)"}};
+  for (const StudyCase& c : study.cases) {
+    const SceneParams& s = c.scene;
+    const StabilityFigures f = stability_figures(s);
+    const auto steps = static_cast<long long>(std::ceil(s.time.duration / s.time.dt * (1 - 1e-12)));
+    std::string fluid = "-";
+    if (s.gas.enabled)
+      fluid = s.time.fluid_dt_auto ? num(static_cast<double>(cfl_fluid_substeps(s, s.gas.velocity)) * s.time.dt)
+                                   : num(s.time.fluid_dt);
+    rows.push_back({c.key.empty() ? "base" : c.key, fmt::format("{}", s.particles.count),
+                    fmt::format("{:.3g}", loading_of_count(s, s.particles.count)),
+                    num(std::min(f.pair.collision_time, f.wall.collision_time)), num_limit(f.critical_dt),
+                    num(s.time.dt), fmt::format("{}", steps), fluid});
+  }
+  std::vector<std::size_t> width(rows[0].size(), 0);
+  for (const auto& r : rows)
+    for (std::size_t k = 0; k < r.size(); ++k) width[k] = std::max(width[k], r[k].size());
+  std::string out = fmt::format("study: {} ({}), {} cases, all valid\n", study.name, study.file, study.cases.size());
+  for (std::size_t n = 0; n < rows.size(); ++n) {
+    std::string line;
+    for (std::size_t k = 0; k < rows[n].size(); ++k)
+      line += fmt::format("{}{:<{}}", k ? "  " : "", rows[n][k], k + 1 < rows[n].size() ? width[k] : 0);
+    out += line + "\n";
+  }
+  out += "fluid dt: at the inlet velocity where auto (later steps follow the gas); `pneumap check` on a case's "
+         "scene gives every figure with its reason\n";
+  return out;
+}
+
+}  // namespace pneumap
