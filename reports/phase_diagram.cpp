@@ -114,7 +114,7 @@ std::optional<Figure> phase_diagram(const ReportStudy& study, bool horizontal, c
       "set xrange [{}:{}]\nset yrange [{}:{}]\n"
       "set xtics ({})\nset ytics ({})\n"
       "set grid front lc rgb '#dddddd'\n"
-      "set key outside right top box opaque\n"
+      "set key outside right top box opaque spacing 1.5 width 1\n"
       "set size ratio 0.8\n"
       "set style ellipse units xx\n"
       "{}\n",
