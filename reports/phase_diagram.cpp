@@ -95,7 +95,7 @@ std::optional<Figure> phase_diagram(const ReportStudy& study, bool horizontal, c
   for (const bool agree : {true, false}) {
     std::string rows;
     for (const StudyRun* r : runs)
-      if (!r->expected.empty() && (r->regime == r->expected) == agree)
+      if (!r->expected.empty() && !still_to_run(*r) && (r->regime == r->expected) == agree)
         rows += fmt::format("{} {} \"{}\" {} {}\n", number(r->loading), number(r->gas_velocity), r->case_key,
                             r->regime.empty() ? r->status : r->regime, r->expected);
     blocks.add(fmt::format("{} the expected label (loading U case regime expected)", agree ? "agrees with" : "differs from"),

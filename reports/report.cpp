@@ -176,11 +176,16 @@ ReportSummary write_report(const ReportOptions& opt) {
       }
 
     // Agreement with the expected labels.
-    int expected = 0, agree = 0;
+    // A run still to run of a sweep in progress is not yet compared.
+    int expected = 0, agree = 0, expected_waiting = 0;
     std::map<std::string, int> status_count;
     for (const StudyRun& r : study.runs) {
       ++status_count[r.status];
       if (r.expected.empty()) continue;
+      if (still_to_run(r)) {
+        ++expected_waiting;
+        continue;
+      }
       ++expected;
       agree += r.regime == r.expected;
     }
@@ -191,27 +196,31 @@ ReportSummary write_report(const ReportOptions& opt) {
     body += fmt::format("<h2 id=\"{0}\">Study {0}</h2>\n<p>{1} runs: {2}. Database <code>{3}</code>, study recorded {4}.</p>\n",
                         html(rec.name), study.runs.size(), statuses, html(opt.db_path), html(rec.created));
     body += progress_html(study.runs);
-    body += expected > 0 ? fmt::format("<p><b>Agreement with the expected labels: {} of {} runs</b> "
-                                       "(a run without a label, unstable or failed, does not agree).</p>\n",
-                                       agree, expected)
-                         : std::string("<p>The study has no expected labels.</p>\n");
+    const std::string waiting =
+        expected_waiting > 0 ? fmt::format("; {} more with an expected label still to run", expected_waiting) : "";
+    body += expected + expected_waiting > 0
+                ? fmt::format("<p><b>Agreement with the expected labels: {} of {} {}runs</b>{} "
+                              "(a run without a label, unstable or failed, does not agree).</p>\n",
+                              agree, expected, expected_waiting > 0 ? "finished " : "", waiting)
+                : std::string("<p>The study has no expected labels.</p>\n");
 
     body += "<table class=\"runs\">\n<tr><th>case</th><th>pipe</th><th>U (m/s)</th><th>loading</th><th>particles</th><th>regime</th>"
             "<th>confidence</th><th>expected</th><th>agrees</th><th>wall s</th><th>status</th><th>run folder</th>"
             "<th>series</th></tr>\n";
     for (const StudyRun& r : study.runs) {
       const bool has_expected = !r.expected.empty();
-      const bool agrees = has_expected && r.regime == r.expected;
+      const bool compared = has_expected && !still_to_run(r);
+      const bool agrees = compared && r.regime == r.expected;
       const auto series = series_of.find(r.id);
       body += fmt::format(
           "<tr class=\"{}\"><td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
           "<td class=\"num\">{}</td><td>{}</td><td class=\"num\">{}</td><td>{}</td><td>{}</td>"
           "<td class=\"num\">{}</td><td>{}</td><td><code>{}</code></td><td>{}</td></tr>\n",
-          has_expected ? (agrees ? "agrees" : "differs") : "", html(r.case_key), html(r.orientation),
+          compared ? (agrees ? "agrees" : "differs") : "", html(r.case_key), html(r.orientation),
           shown(r.gas_velocity), shown(r.loading), r.particles, html(r.regime.empty() ? "-" : r.regime),
           r.regime.empty() ? "-" : fmt::format("{:.2f}", r.confidence),
           has_expected ? fmt::format("{}<br><small>{}</small>", html(r.expected), html(r.expected_source)) : "-",
-          has_expected ? (agrees ? "yes" : "no") : "-",
+          compared ? (agrees ? "yes" : "no") : "-",
           still_to_run(r) ? "-" : fmt::format("{:.1f}", r.wall_seconds),
           html(r.status + (r.message.empty() ? "" : ": " + r.message)), html(r.output_dir.empty() ? "-" : r.output_dir),
           series == series_of.end() ? "-" : fmt::format("<a href=\"{}.svg\">plot</a>", html(series->second)));

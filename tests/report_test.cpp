@@ -277,6 +277,26 @@ TEST(Report, ASweepInProgressDrawsWhatIsDoneAndSaysWhatIsNot) {
   EXPECT_EQ(count_of(runs, "<tr"), 12u);  // the header and 11 runs
   EXPECT_EQ(count_of(runs, "<td>pending</td>"), 4u);
   EXPECT_EQ(count_of(runs, "<td>running</td>"), 1u);
+  // Runs still to run are not compared with their expected labels: no row, ring or count calls them different.
+  std::size_t waiting_expected = 0, finished_expected = 0, finished_agree = 0;
+  {
+    Database d(db, Database::Mode::read_only);
+    for (const pneumap::StudyRun& run : d.study_runs(d.studies().at(0).id)) {
+      if (run.expected.empty()) continue;
+      if (run.status == "pending" || run.status == "running") {
+        ++waiting_expected;
+        continue;
+      }
+      ++finished_expected;
+      finished_agree += run.regime == run.expected;
+    }
+  }
+  ASSERT_GT(waiting_expected, 0u) << "the fixture leaves a run with an expected label unfinished";
+  EXPECT_EQ(count_of(runs, "class=\"differs\""), finished_expected - finished_agree);
+  EXPECT_TRUE(contains(index, fmt::format("Agreement with the expected labels: {} of {} finished runs</b>; {} more with "
+                                          "an expected label still to run",
+                                          finished_agree, finished_expected, waiting_expected)))
+      << index.substr(0, 3000);
 
   // The figures draw the finished runs; the phase diagram marks the others.
   std::size_t done = 0;
@@ -289,6 +309,9 @@ TEST(Report, ASweepInProgressDrawsWhatIsDoneAndSaysWhatIsNot) {
   EXPECT_EQ(block_rows(read_text(study / "phase-horizontal.dat"), "this project: still to run") +
                 block_rows(read_text(study / "phase-vertical.dat"), "this project: still to run"),
             5);
+  EXPECT_EQ(block_rows(read_text(study / "phase-horizontal.dat"), "differs from the expected label") +
+                block_rows(read_text(study / "phase-vertical.dat"), "differs from the expected label"),
+            static_cast<int>(finished_expected - finished_agree));
   EXPECT_TRUE(contains(read_text(study / "phase-horizontal.gp") + read_text(study / "phase-vertical.gp"),
                        "still to run)'"))
       << "the title counts them";
