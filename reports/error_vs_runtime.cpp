@@ -233,14 +233,14 @@ std::optional<Figure> error_vs_runtime(Database& db, const ReportStudy& study, c
     for (const auto& [setting, q] : at_default) {
       const std::string error = panel.reference.metric == "regime"
                                     ? fmt::format("{} of {} seeds labelled otherwise than {}",
-                                                  number(q->error * q->seeds), q->seeds, panel.base_label)
+                                                  std::lround(q->error * q->seeds), q->seeds, panel.base_label)
                                     : fmt::format("{:.3g} %", 100 * q->error);
       f.table.push_back({setting, *default_of(setting), panel.reference.metric, error,
                          q->spread ? fmt::format("{:.3g} %", 100 * *q->spread) : "-",
                          panel.base_spread ? fmt::format("{:.3g} %", 100 * *panel.base_spread) : "-",
                          resolved(*q, finest, panel.reference),
-                         fmt::format("{:.3g}", q->wall_seconds),
-                         finest ? fmt::format("{:.3g}", finest->wall_seconds) : "-"});
+                         fmt::format("{:.1f}", q->wall_seconds),
+                         finest ? fmt::format("{:.1f}", finest->wall_seconds) : "-"});
     }
   }
   if (f.table.size() == 1) f.table.clear();

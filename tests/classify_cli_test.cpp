@@ -3,9 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,25 @@ TEST(ClassifyCli, PlainOutputEndsWithTheRegimeAlone) {
   EXPECT_EQ(lines.back(), "slug") << r.out;
   EXPECT_TRUE(contains(r.out, "largest_spanning_share: ")) << r.out;
   EXPECT_TRUE(contains(r.out, "frames: 4 (t = 0 to 0.03 s)")) << r.out;
+  // Statistics read as they mean: counts whole, the rest to 3 significant digits (--json keeps all).
+  const std::regex figure(R"(^[A-Za-z_0-9]+: (-?[0-9]+|-?[0-9]*\.?[0-9]+(e[-+][0-9]+)?|nan|inf)$)");
+  int statistics = 0;
+  for (const std::string& l : lines) {
+    if (l.starts_with("classifier:") || l.starts_with("frames:") || l.starts_with("reason:") || l == lines.back()) continue;
+    ++statistics;
+    ASSERT_TRUE(std::regex_match(l, figure)) << l;
+    const std::string value = l.substr(l.find(": ") + 2);
+    std::size_t digits = 0;
+    bool leading = true;
+    for (char c : value.substr(0, value.find('e'))) {
+      if (!std::isdigit(static_cast<unsigned char>(c))) continue;
+      if (leading && c == '0') continue;
+      leading = false;
+      ++digits;
+    }
+    if (value.find('.') != std::string::npos) EXPECT_LE(digits, 3u) << l;
+  }
+  EXPECT_GT(statistics, 20);
 }
 
 TEST(ClassifyCli, JsonHasTheLabelConfidenceAndEveryStatistic) {

@@ -95,7 +95,12 @@ std::vector<Classification> labels_over_time(const std::string& frames_path, con
 std::string classification_text(const Classification& c) {
   std::string out = fmt::format("classifier: {} {}\nframes: {} (t = {:g} to {:g} s)\n", classifier_name,
                                 classifier_version, c.frames, c.window_start, c.window_end);
-  for (const auto& [name, value] : c.statistics) out += fmt::format("{}: {:.6g}\n", name, value);
+  // Counts whole, the rest to three significant digits, as the statistics
+  // mean; --json keeps every digit.
+  for (const auto& [name, value] : c.statistics)
+    out += std::isfinite(value) && value == std::round(value) && std::abs(value) < 1e9
+               ? fmt::format("{}: {}\n", name, static_cast<long long>(value))
+               : fmt::format("{}: {:.3g}\n", name, value);
   out += fmt::format("reason: {}\n{}\n", c.reason, c.regime);
   return out;
 }
