@@ -94,7 +94,8 @@ const char* style_sheet =
     "figure{margin:1em 0}figure img{max-width:100%;border:1px solid #eee}"
     "figure.thumb{display:inline-block;width:300px;vertical-align:top;margin:0.5em}figure.thumb img{width:300px}"
     "figcaption{font-size:85%;color:#555}pre{background:#f7f7f7;padding:1em;overflow:auto}"
-    "div.progress{background:#fff6dd;border:1px solid #e0c060;padding:0 1em;margin:1em 0}";
+    "div.progress{background:#fff6dd;border:1px solid #e0c060;padding:0 1em;margin:1em 0}"
+    "span.swatch{display:inline-block;width:0.8em;height:0.8em;margin-right:0.4em;vertical-align:-0.05em}";
 
 }  // namespace
 
@@ -217,7 +218,10 @@ ReportSummary write_report(const ReportOptions& opt) {
           "<td class=\"num\">{}</td><td>{}</td><td class=\"num\">{}</td><td>{}</td><td>{}</td>"
           "<td class=\"num\">{}</td><td>{}</td><td><code>{}</code></td><td>{}</td></tr>\n",
           compared ? (agrees ? "agrees" : "differs") : "", html(r.case_key), html(r.orientation),
-          shown(r.gas_velocity), shown(r.loading), r.particles, html(r.regime.empty() ? "-" : r.regime),
+          shown(r.gas_velocity), shown(r.loading), r.particles,
+          r.regime.empty() ? std::string("-")
+                           : fmt::format("<span class=\"swatch\" style=\"background:{}\"></span>{}",
+                                         style_of(r).colour, html(r.regime)),
           r.regime.empty() ? "-" : fmt::format("{:.2f}", r.confidence),
           has_expected ? fmt::format("{}<br><small>{}</small>", html(r.expected), html(r.expected_source)) : "-",
           compared ? (agrees ? "yes" : "no") : "-",

@@ -40,14 +40,20 @@ struct StatusStyle {
 };
 
 // ok and unstable are the two outcomes a run can have; failed is a run that
-// broke for another reason (not a numerical one) and is shown apart.
-const StatusStyle status_styles[] = {
-    {"done", "ok", 7, "#2ca02c"},
-    {"unstable", "unstable", 5, "#d62728"},
-    {"failed", "failed", 9, "#7f7f7f"},
-    {"pending", "not run yet", 6, "#bbbbbb"},
-    {"running", "not run yet", 6, "#bbbbbb"},
-};
+// broke for another reason (not a numerical one) and is shown apart. An
+// unstable run and one still to run have the colours they have in every
+// figure of the report (reports/report_data.hpp).
+const std::vector<StatusStyle>& status_styles() {
+  static const std::vector<StatusStyle> styles = {
+      {"done", "ok", 7, "#2ca02c"},
+      {"unstable", "unstable", 5, style_of_regime("unstable").colour},
+      {"failed", "failed", 9, style_of_regime("no result").colour},
+      {"pending", "still to run", 6, style_of_regime("still to run").colour},
+      {"running", "still to run", 6, style_of_regime("still to run").colour},
+      {"stopped", "still to run", 6, style_of_regime("still to run").colour},
+  };
+  return styles;
+}
 
 // The line is sampled this many times per decade of stiffness.
 constexpr int line_samples_per_decade = 8;
@@ -107,11 +113,11 @@ std::optional<Figure> stability_map(const ReportStudy& study, const std::string&
             "using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'critical dt (pneumap check)'");
 
   std::vector<std::string> done_titles;
-  for (const StatusStyle& st : status_styles) {
+  for (const StatusStyle& st : status_styles()) {
     if (std::find(done_titles.begin(), done_titles.end(), st.title) != done_titles.end()) continue;
     std::string rows;
     for (const Case& c : cases)
-      for (const StatusStyle& s2 : status_styles)
+      for (const StatusStyle& s2 : status_styles())
         if (c.run->status == s2.status && std::string(s2.title) == st.title)
           rows += fmt::format("{} {} \"{}\" {}\n", number(c.stiffness), number(c.dt), c.run->case_key, c.run->status);
     if (rows.empty()) continue;

@@ -225,6 +225,10 @@ TEST(Report, EachRegimeHasOneColourInEveryFigure) {
   for (const char* r : {"stratified", "homogeneous", "dunes", "slug", "dispersed", "plug"})
     colours.insert(colour_titled(phase, r));
   EXPECT_EQ(colours.size(), 6u);
+  // The table of runs in index.html marks each regime with the same colour.
+  const std::string index = read_text(dir / "rep/index.html");
+  for (const char* r : {"stratified", "homogeneous", "dunes", "slug", "dispersed", "plug"})
+    EXPECT_TRUE(contains(index, "style=\"background:" + colour_titled(phase, r) + "\"></span>" + r)) << r;
 }
 
 TEST(Report, SnapshotsColouredBySpeedOnOneScale) {
