@@ -86,7 +86,7 @@ std::optional<Figure> snapshot_panels(Database& db, const ReportStudy& study, bo
       const std::string title =
           horizontal ? fmt::format("U = {} m/s, loading {}: {}  (t = {} s, {} particles)", shown(r.gas_velocity),
                                    shown(r.loading), label, shown(p.t), p.particles)
-                     : fmt::format("{} m/s\\n{}\\n{}", shown(r.gas_velocity), shown(r.loading), label);
+                     : fmt::format("{} m/s\\nloading {}\\n{}", shown(r.gas_velocity), shown(r.loading), label);
       const double w = horizontal ? p.pipe.length : p.pipe.diameter, h = horizontal ? p.pipe.diameter : p.pipe.length;
       // The plot box in pixels from the bottom left.
       const double x0 = horizontal ? edge : offset, x1 = horizontal ? edge + along : offset + across[k];
