@@ -232,7 +232,7 @@ ReportSummary write_report(const ReportOptions& opt) {
     body += "</table>\n";
     for (const Figure& f : main_figures) body += figure_html(study_dir, f, false);
     if (!error_plot)
-      body += "<h3>Error against run time</h3>\n<p>This study is no convergence study (runs of one case at several "
+      body += "<h3>Error against run time</h3>\n<p>This study is not a convergence study (runs of one case at several "
               "time steps or cell sizes with their errors), so it has no error-against-run-time plot.</p>\n";
     if (!series_figures.empty()) {
       body += "<h3>Time series per run</h3>\n";

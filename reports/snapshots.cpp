@@ -11,7 +11,7 @@ namespace pneumap {
 
 namespace {
 
-// A perceptually even scale from slow (dark blue) to fast (yellow).
+// A perceptually even scale: slow dark blue, through cyan, green and yellow, to fast red.
 const char* speed_palette = "set palette defined (0 '#30123b', 1 '#3e6fd8', 2 '#1ac7c2', 3 '#a4fc3c', 4 '#fbb938', 5 '#e3440a')\n";
 
 }  // namespace

@@ -42,6 +42,17 @@ std::string dt_reason(const SceneParams& s, const StabilityFigures& f) {
 
 }  // namespace
 
+long long step_count(const SceneParams& s) {
+  // The engine steps until it reaches the duration; a tiny tolerance keeps
+  // duration/dt = 1000.0000001 from counting a step that is not there.
+  return static_cast<long long>(std::ceil(s.time.duration / s.time.dt * (1 - 1e-12)));
+}
+
+double first_fluid_dt(const SceneParams& s) {
+  return s.time.fluid_dt_auto ? static_cast<double>(cfl_fluid_substeps(s, s.gas.velocity)) * s.time.dt
+                              : s.time.fluid_dt;
+}
+
 std::string check_report(const std::string& path, const SceneParams& s) {
   const StabilityFigures f = stability_figures(s);
   std::string out;
@@ -64,19 +75,17 @@ std::string check_report(const std::string& path, const SceneParams& s) {
   line("critical dt", fmt::format("{} s (set by the {})", num_limit(f.critical_dt), f.limiting_mode));
   line("chosen dt", fmt::format("{} s ({})", num(s.time.dt), dt_reason(s, f)));
   line("dt / collision time", num(f.dt_over_collision_time));
-  // The engine steps until it reaches the duration; a tiny tolerance keeps
-  // duration/dt = 1000.0000001 from counting a step that is not there.
-  line("steps", fmt::format("{}", static_cast<long long>(std::ceil(s.time.duration / s.time.dt * (1 - 1e-12)))));
+  line("steps", fmt::format("{}", step_count(s)));
   if (s.gas.enabled) {
     const GasGrid grid = gas_grid_of(s);
     line("gas", fmt::format("{} m/s from t = {} s, {} x {} cells of {} m", num(s.gas.velocity), num(s.gas.start),
                             grid.nx, grid.ny, num(s.gas.cell)));
     if (s.time.fluid_dt_auto) {
       // The first fluid step, at the inlet velocity (later ones follow the gas).
-      const long n = cfl_fluid_substeps(s, s.gas.velocity);
       line("fluid dt", fmt::format("auto: CFL target {}; at the inlet velocity {} s, DEM sub-steps per fluid "
-                                   "step: {}", num(s.time.fluid_cfl), num(static_cast<double>(n) * s.time.dt), n));
-      line("gas CFL at the inlet velocity", num(s.gas.velocity * static_cast<double>(n) * s.time.dt / s.gas.cell));
+                                   "step: {}", num(s.time.fluid_cfl), num(first_fluid_dt(s)),
+                                   cfl_fluid_substeps(s, s.gas.velocity)));
+      line("gas CFL at the inlet velocity", num(s.gas.velocity * first_fluid_dt(s) / s.gas.cell));
     } else {
       line("fluid dt", fmt::format("{} s, DEM sub-steps per fluid step: {}", num(s.time.fluid_dt),
                                    std::lround(s.time.fluid_dt / s.time.dt)));

@@ -12,4 +12,12 @@ namespace pneumap {
 // per line.
 std::string check_report(const std::string& path, const SceneParams& s);
 
+// The number of DEM steps the engine takes to reach time.duration.
+long long step_count(const SceneParams& s);
+
+// The first fluid step of a scene with gas: with fluid_dt auto, the whole
+// DEM steps the CFL target allows at the inlet velocity (later ones follow
+// the gas).
+double first_fluid_dt(const SceneParams& s);
+
 }  // namespace pneumap

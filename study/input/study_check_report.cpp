@@ -6,8 +6,8 @@
 #include <vector>
 #include <yaml-cpp/yaml.h>
 
-#include "engine/simulation.hpp"
 #include "engine/stability.hpp"
+#include "study/input/check_report.hpp"
 #include "study/input/yaml_input.hpp"
 
 namespace pneumap {
@@ -27,15 +27,11 @@ std::string study_check_report(const Study& study) {
   for (const StudyCase& c : study.cases) {
     const SceneParams& s = c.scene;
     const StabilityFigures f = stability_figures(s);
-    const auto steps = static_cast<long long>(std::ceil(s.time.duration / s.time.dt * (1 - 1e-12)));
-    std::string fluid = "-";
-    if (s.gas.enabled)
-      fluid = s.time.fluid_dt_auto ? num(static_cast<double>(cfl_fluid_substeps(s, s.gas.velocity)) * s.time.dt)
-                                   : num(s.time.fluid_dt);
+    const std::string fluid = s.gas.enabled ? num(first_fluid_dt(s)) : std::string("-");
     rows.push_back({c.key.empty() ? "base" : c.key, fmt::format("{}", s.particles.count),
                     fmt::format("{:.3g}", loading_of_count(s, s.particles.count)),
                     num(std::min(f.pair.collision_time, f.wall.collision_time)), num_limit(f.critical_dt),
-                    num(s.time.dt), fmt::format("{}", steps), fluid});
+                    num(s.time.dt), fmt::format("{}", step_count(s)), fluid});
   }
   std::vector<std::size_t> width(rows[0].size(), 0);
   for (const auto& r : rows)
