@@ -125,6 +125,9 @@ class Database {
   Database& operator=(const Database&) = delete;
 
   static constexpr int schema_version_current = 3;
+  // The first version with the runs' last frames (the snapshots table),
+  // the oldest a report can be drawn from; 3 only adds the status stopped.
+  static constexpr int schema_version_snapshots = 2;
   int schema_version();
 
   std::int64_t ensure_study(const std::string& name, const std::string& spec);

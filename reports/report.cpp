@@ -106,10 +106,10 @@ ReportSummary write_report(const ReportOptions& opt) {
                          "(apt-get install gnuplot-nox), or gnuplot");
   if (!fs::exists(opt.db_path)) throw ReportInputError(opt.db_path + ": no such database");
   Database db(opt.db_path, Database::Mode::read_only);
-  if (const int v = db.schema_version(); v < Database::schema_version_current)
-    throw ReportInputError(fmt::format("{}: schema version {}, older than this pneumap's {} (it lacks the runs' last "
-                                       "frames): `pneumap run` on it upgrades it in place",
-                                       opt.db_path, v, Database::schema_version_current));
+  if (const int v = db.schema_version(); v < Database::schema_version_snapshots)
+    throw ReportInputError(fmt::format("{}: schema version {}, older than {} (it lacks the runs' last frames): "
+                                       "`pneumap run` on it upgrades it in place",
+                                       opt.db_path, v, Database::schema_version_snapshots));
 
   const std::vector<PeerPoint> peers = opt.peers.empty() ? std::vector<PeerPoint>{} : read_peers(opt.peers);
   std::vector<StudyRecord> studies = db.studies();

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fmt/format.h>
 #include <set>
+#include <sqlite3.h>
 #include <string>
 #include <vector>
 
@@ -330,6 +331,33 @@ TEST(Report, ASweepInProgressDrawsWhatIsDoneAndSaysWhatIsNot) {
   make_fixture(full);
   ASSERT_EQ(dir.run("report --db " + shell_quote(full) + " --out rep2").code, 0);
   EXPECT_FALSE(contains(read_text(dir / "rep2/index.html"), "in progress"));
+}
+
+// A database of an older pneumap is drawn without being upgraded when it has
+// what the report needs (version 2: the runs' last frames), refused before that.
+TEST(Report, ReadsAnOlderDatabaseThatHasTheLastFrames) {
+  TempDir dir;
+  const std::string db = (dir / "fixture.sqlite").string();
+  make_fixture(db);
+  const auto set_version = [&](int v) {
+    sqlite3* raw = nullptr;
+    ASSERT_EQ(sqlite3_open(db.c_str(), &raw), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(raw, ("PRAGMA user_version = " + std::to_string(v)).c_str(), nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(raw);
+  };
+  set_version(2);
+  const Result two = dir.run("report --db " + shell_quote(db) + " --out rep");
+  EXPECT_EQ(two.code, 0) << two.err;
+  EXPECT_TRUE(fs::exists(dir / "rep/fixture/snapshots-horizontal.png"));
+  {
+    Database d(db, Database::Mode::read_only);
+    EXPECT_EQ(d.schema_version(), 2) << "the report only reads";
+  }
+  set_version(1);
+  const Result one = dir.run("report --db " + shell_quote(db) + " --out rep1");
+  EXPECT_EQ(one.code, 2);
+  EXPECT_TRUE(contains(one.err, "schema version 1, older than 2 (it lacks the runs' last frames)")) << one.err;
 }
 
 TEST(Report, OneStudyOnlyAndUnknownStudies) {
