@@ -77,8 +77,12 @@ std::string progress_html(const std::vector<StudyRun>& runs) {
     const auto it = waiting.find(status);
     if (it == waiting.end()) continue;
     open += it->second.size();
+    // A long sweep's list is cut short: the table below names every run.
+    constexpr std::size_t named = 8;
     std::string keys;
-    for (const std::string& k : it->second) keys += (keys.empty() ? "" : ", ") + fmt::format("<code>{}</code>", html(k));
+    for (std::size_t k = 0; k < std::min(named, it->second.size()); ++k)
+      keys += (keys.empty() ? "" : ", ") + fmt::format("<code>{}</code>", html(it->second[k]));
+    if (it->second.size() > named) keys += fmt::format(" and {} more", it->second.size() - named);
     lists += fmt::format("<li>{} {}: {}</li>\n", it->second.size(), words, keys);
   }
   return fmt::format("<div class=\"progress\"><p><b>Sweep in progress: {} of {} runs finished, {} still to run.</b> "

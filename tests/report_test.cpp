@@ -331,6 +331,15 @@ TEST(Report, ASweepInProgressDrawsWhatIsDoneAndSaysWhatIsNot) {
   make_fixture(full);
   ASSERT_EQ(dir.run("report --db " + shell_quote(full) + " --out rep2").code, 0);
   EXPECT_FALSE(contains(read_text(dir / "rep2/index.html"), "in progress"));
+
+  // Nothing finished yet: 10 pending, of which the list names 8.
+  const std::string fresh = (dir / "fresh.sqlite").string();
+  make_fixture(fresh, 0);
+  ASSERT_EQ(dir.run("report --db " + shell_quote(fresh) + " --out rep3").code, 0);
+  const std::string none = read_text(dir / "rep3/index.html");
+  EXPECT_TRUE(contains(none, "Sweep in progress: 0 of 11 runs finished, 11 still to run.")) << none.substr(0, 3000);
+  EXPECT_TRUE(contains(none, "<li>10 pending: <code>")) << none.substr(0, 3000);
+  EXPECT_TRUE(contains(none, " and 2 more</li>")) << none.substr(0, 3000);
 }
 
 // A database of an older pneumap is drawn without being upgraded when it has
