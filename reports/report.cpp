@@ -99,7 +99,8 @@ const char* style_sheet =
     "figure.thumb{display:inline-block;width:300px;vertical-align:top;margin:0.5em}figure.thumb img{width:300px}"
     "figcaption{font-size:85%;color:#555}pre{background:#f7f7f7;padding:1em;overflow:auto}"
     "div.progress{background:#fff6dd;border:1px solid #e0c060;padding:0 1em;margin:1em 0}"
-    "span.swatch{display:inline-block;width:0.8em;height:0.8em;margin-right:0.4em;vertical-align:-0.05em}";
+    "span.swatch{display:inline-block;width:0.8em;height:0.8em;margin-right:0.4em;vertical-align:-0.05em}"
+    "span.label{white-space:nowrap}table.runs td code{word-break:break-all}div.wide{overflow-x:auto}";
 
 }  // namespace
 
@@ -209,7 +210,7 @@ ReportSummary write_report(const ReportOptions& opt) {
                               agree, expected, expected_waiting > 0 ? "finished " : "", waiting)
                 : std::string("<p>The study has no expected labels.</p>\n");
 
-    body += "<table class=\"runs\">\n<tr><th>case</th><th>pipe</th><th>U (m/s)</th><th>loading</th><th>particles</th><th>regime</th>"
+    body += "<div class=\"wide\"><table class=\"runs\">\n<tr><th>case</th><th>pipe</th><th>U (m/s)</th><th>loading</th><th>particles</th><th>regime</th>"
             "<th>confidence</th><th>expected</th><th>agrees</th><th>wall s</th><th>status</th><th>run folder</th>"
             "<th>series</th></tr>\n";
     for (const StudyRun& r : study.runs) {
@@ -224,7 +225,7 @@ ReportSummary write_report(const ReportOptions& opt) {
           compared ? (agrees ? "agrees" : "differs") : "", html(r.case_key), html(r.orientation),
           shown(r.gas_velocity), shown(r.loading), r.particles,
           r.regime.empty() ? std::string("-")
-                           : fmt::format("<span class=\"swatch\" style=\"background:{}\"></span>{}",
+                           : fmt::format("<span class=\"label\"><span class=\"swatch\" style=\"background:{}\"></span>{}</span>",
                                          style_of(r).colour, html(r.regime)),
           r.regime.empty() ? "-" : fmt::format("{:.2f}", r.confidence),
           has_expected ? fmt::format("{}<br><small>{}</small>", html(r.expected), html(r.expected_source)) : "-",
@@ -233,7 +234,7 @@ ReportSummary write_report(const ReportOptions& opt) {
           html(r.status + (r.message.empty() ? "" : ": " + r.message)), html(r.output_dir.empty() ? "-" : r.output_dir),
           series == series_of.end() ? "-" : fmt::format("<a href=\"{}.svg\">plot</a>", html(series->second)));
     }
-    body += "</table>\n";
+    body += "</table></div>\n";
     for (const Figure& f : main_figures) body += figure_html(study_dir, f, false);
     if (!error_plot)
       body += "<h3>Error against run time</h3>\n<p>This study is not a convergence study (runs of one case at several "
