@@ -40,9 +40,10 @@ def chromium(*args):
         fail(f"{browser} exited {r.returncode}: {r.stderr[-2000:]}")
     return r.stdout
 
-def png_size_and_colours(path):
-    """Width, height and the number of distinct pixel rows of a PNG (a blank
-    page has one), read with the standard library."""
+def png_size_and_rows(path):
+    """Width, height and the number of distinct rows of a PNG as stored
+    (filtered), read with the standard library: a blank page has a few, a
+    drawn one hundreds."""
     data = open(path, "rb").read()
     if data[:8] != b"\x89PNG\r\n\x1a\n":
         fail(f"{path} is not a PNG")
@@ -57,9 +58,8 @@ def png_size_and_colours(path):
         pos += 12 + n
     raw = zlib.decompress(idat)
     stride = 1 + width * {2: 3, 6: 4, 0: 1, 4: 2}[kind] * depth // 8
-    # Rows are filtered; a row that differs from the one above it has a
-    # non-zero byte after an 'up' filter or differs in bytes otherwise:
-    # counting distinct filtered rows is enough to tell a blank page.
+    # Rows alike in pixels are alike once filtered too, so a page of one
+    # colour has next to no distinct rows.
     rows = {raw[k * stride:(k + 1) * stride] for k in range(height)}
     return width, height, len(rows)
 
@@ -131,10 +131,10 @@ window.addEventListener('load', () => {
     os.remove(check)
 
     chromium("--window-size=1400,2600", f"--screenshot={screenshot}", "file://" + index)
-    width, height, distinct = png_size_and_colours(screenshot)
-    print(f"screenshot: {screenshot}, {width} x {height}, {distinct} distinct rows of pixels")
+    width, height, distinct = png_size_and_rows(screenshot)
+    print(f"screenshot: {screenshot}, {width} x {height}, {distinct} distinct rows")
     if (width, height) != (1400, 2600) or distinct < 200:
-        fail(f"the screenshot looks blank ({distinct} distinct rows of pixels)")
+        fail(f"the screenshot looks blank ({distinct} distinct rows)")
     print("PASSED")
 finally:
     shutil.rmtree(work, ignore_errors=True)
