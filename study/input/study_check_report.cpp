@@ -1,7 +1,6 @@
 #include "study/input/study_check_report.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <fmt/format.h>
 #include <vector>
 #include <yaml-cpp/yaml.h>
@@ -9,6 +8,7 @@
 #include "engine/stability.hpp"
 #include "study/input/check_report.hpp"
 #include "study/input/yaml_input.hpp"
+#include "study/output/text_table.hpp"
 
 namespace pneumap {
 
@@ -33,16 +33,8 @@ std::string study_check_report(const Study& study) {
                     num(std::min(f.pair.collision_time, f.wall.collision_time)), num_limit(f.critical_dt),
                     num(s.time.dt), fmt::format("{}", step_count(s)), fluid});
   }
-  std::vector<std::size_t> width(rows[0].size(), 0);
-  for (const auto& r : rows)
-    for (std::size_t k = 0; k < r.size(); ++k) width[k] = std::max(width[k], r[k].size());
   std::string out = fmt::format("study: {} ({}), {} cases, all valid\n", study.name, study.file, study.cases.size());
-  for (std::size_t n = 0; n < rows.size(); ++n) {
-    std::string line;
-    for (std::size_t k = 0; k < rows[n].size(); ++k)
-      line += fmt::format("{}{:<{}}", k ? "  " : "", rows[n][k], k + 1 < rows[n].size() ? width[k] : 0);
-    out += line + "\n";
-  }
+  out += text_table(rows, false);
   out += "fluid dt: at the inlet velocity where auto (later steps follow the gas); `pneumap check` on a case's "
          "scene gives every figure with its reason\n";
   return out;

@@ -1,11 +1,11 @@
 #include "study/output/query_output.hpp"
 
-#include <algorithm>
 #include <cstdlib>
 
 #include <fmt/format.h>
 
 #include "study/output/json_writer.hpp"
+#include "study/output/text_table.hpp"
 
 namespace pneumap {
 namespace {
@@ -50,27 +50,14 @@ std::string format_query(const QueryResult& r, QueryFormat format) {
     line([&](std::size_t c) { return std::optional<std::string>(r.columns[c]); });
     for (const auto& row : r.rows) line([&](std::size_t c) { return row[c]; });
   } else if (format == QueryFormat::table) {
-    std::vector<std::vector<std::string>> shown(r.rows.size(), std::vector<std::string>(n));
+    std::vector<std::vector<std::string>> shown(1 + r.rows.size(), std::vector<std::string>(n));
+    shown[0] = r.columns;
     for (std::size_t k = 0; k < r.rows.size(); ++k)
       for (std::size_t c = 0; c < n; ++c)
-        if (const auto& v = r.rows[k][c]) shown[k][c] = r.numeric[k][c] ? table_number(r.columns[c], *v) : *v;
-    std::vector<std::size_t> width(n);
-    for (std::size_t c = 0; c < n; ++c) width[c] = r.columns[c].size();
-    for (const auto& row : shown)
-      for (std::size_t c = 0; c < n; ++c) width[c] = std::max(width[c], row[c].size());
-    auto line = [&](auto&& cell) {
-      for (std::size_t c = 0; c < n; ++c) {
-        const std::string t = cell(c);
-        out += t + std::string(width[c] - t.size() + (c + 1 < n ? 2 : 0), ' ');
-      }
-      while (!out.empty() && out.back() == ' ') out.pop_back();
-      out += "\n";
-    };
-    line([&](std::size_t c) { return r.columns[c]; });
-    line([&](std::size_t c) { return std::string(width[c], '-'); });
-    for (const auto& row : shown) line([&](std::size_t c) { return row[c]; });
+        if (const auto& v = r.rows[k][c]) shown[k + 1][c] = r.numeric[k][c] ? table_number(r.columns[c], *v) : *v;
+    out = text_table(shown, true);
   } else {
-    out = "[";
+    out += "[";
     for (std::size_t k = 0; k < r.rows.size(); ++k) {
       out += k ? ",\n {" : "\n {";
       for (std::size_t c = 0; c < n; ++c) {
