@@ -33,7 +33,7 @@ std::optional<double> key_value(const std::string& case_key, const std::string& 
 }
 
 struct StatusStyle {
-  const char* status;  // as the database records it
+  const char* status;  // as the database records it ("" for the runs still to run)
   const char* title;
   int point;
   const char* colour;
@@ -48,11 +48,17 @@ const std::vector<StatusStyle>& status_styles() {
       {"done", "ok", 7, "#2ca02c"},
       {"unstable", "unstable", 5, style_of_regime("unstable").colour},
       {"failed", "failed", 9, style_of_regime("no result").colour},
-      {"pending", "still to run", 6, style_of_regime("still to run").colour},
-      {"running", "still to run", 6, style_of_regime("still to run").colour},
-      {"stopped", "still to run", 6, style_of_regime("still to run").colour},
+      {"", "still to run", 6, style_of_regime("still to run").colour},
   };
   return styles;
+}
+
+// The style a run is drawn in; nullptr for a status the map does not draw.
+const StatusStyle* status_style_of(const StudyRun& r) {
+  const std::string status = still_to_run(r) ? "" : r.status;
+  for (const StatusStyle& st : status_styles())
+    if (status == st.status) return &st;
+  return nullptr;
 }
 
 // The line is sampled this many times per decade of stiffness.
@@ -112,16 +118,11 @@ std::optional<Figure> stability_map(const ReportStudy& study, const std::string&
   blocks.add("critical dt of the contact law (stiffness N/m, critical dt s)", line_rows,
             "using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'critical dt (pneumap check)'");
 
-  std::vector<std::string> done_titles;
   for (const StatusStyle& st : status_styles()) {
-    if (std::find(done_titles.begin(), done_titles.end(), st.title) != done_titles.end()) continue;
     std::string rows;
     for (const Case& c : cases)
-      for (const StatusStyle& s2 : status_styles())
-        if (c.run->status == s2.status && std::string(s2.title) == st.title)
-          rows += fmt::format("{} {} \"{}\" {}\n", number(c.stiffness), number(c.dt), c.run->case_key, c.run->status);
-    if (rows.empty()) continue;
-    done_titles.push_back(st.title);
+      if (status_style_of(*c.run) == &st)
+        rows += fmt::format("{} {} \"{}\" {}\n", number(c.stiffness), number(c.dt), c.run->case_key, c.run->status);
     blocks.add(fmt::format("cases {} (stiffness N/m, dt s, case, status)", st.title), rows,
               fmt::format("using 1:2 with points pt {} ps 2 lc rgb '{}' title {}", st.point, st.colour,
                           gnuplot_quote(st.title)));
