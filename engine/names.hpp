@@ -24,6 +24,10 @@ inline constexpr NameTable<DashpotVelocity, 2> dashpot_velocity_names = {
     {{"central", DashpotVelocity::central}, {"drift", DashpotVelocity::drift}}};
 inline constexpr NameTable<GasAlgorithm, 2> gas_algorithm_names = {
     {{"piso", GasAlgorithm::piso}, {"simple", GasAlgorithm::simple}}};
+inline constexpr NameTable<GasTimeScheme, 2> gas_time_scheme_names = {
+    {{"euler", GasTimeScheme::euler}, {"bdf2", GasTimeScheme::bdf2}}};
+inline constexpr NameTable<GasConvection, 2> gas_convection_names = {
+    {{"upwind", GasConvection::upwind}, {"limited_linear", GasConvection::limited_linear}}};
 inline constexpr NameTable<InitKind, 5> init_names = {{{"block", InitKind::block},
                                                       {"random", InitKind::random},
                                                       {"poured", InitKind::poured},

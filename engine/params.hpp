@@ -88,6 +88,7 @@ struct GasParams {
   double cell = 4.0e-3;      // m
   DragLaw drag = DragLaw::di_felice;                     // engine/coupling/drag_law.hpp
   PorosityKernel porosity = PorosityKernel::paper_3x3;  // engine/coupling/porosity_kernel.hpp
+  DragExchange drag_exchange = DragExchange::cell;      // engine/coupling/porosity_kernel.hpp
   Porosity3d porosity_3d = Porosity3d::slab;            // engine/coupling/porosity_3d.hpp
   bool pressure_gradient_force = false;
   // Beyond the paper (engine/coupling/lift.hpp): gas.lift's Magnus and
@@ -106,6 +107,10 @@ struct GasParams {
   int max_iterations = 500;
   // The pressure-velocity coupling of an outer iteration (gas_solver.hpp).
   GasAlgorithm algorithm = GasAlgorithm::piso;
+  // The gas's time derivatives and its convective face values
+  // (engine/gas/gas_solver.hpp).
+  GasTimeScheme time_scheme = GasTimeScheme::euler;
+  GasConvection convection = GasConvection::upwind;
 };
 
 struct TimeParams {

@@ -101,6 +101,8 @@ Simulation::Simulation(const SceneParams& scene, const std::vector<ParticleInit>
     gs.gravity[1] = scene.gravity[1];
     gs.tolerance = scene.gas.tolerance;
     gs.max_iterations = scene.gas.max_iterations;
+    gs.time_scheme = scene.gas.time_scheme;
+    gs.convection = scene.gas.convection;
     gas_ = std::make_unique<GasSolver>(grid, gs);
     CouplingParams cp;
     cp.gas_density = scene.gas.density;
@@ -110,6 +112,7 @@ Simulation::Simulation(const SceneParams& scene, const std::vector<ParticleInit>
     cp.pressure_gradient_force = scene.gas.pressure_gradient_force;
     cp.drag = scene.gas.drag;
     cp.porosity = scene.gas.porosity;
+    cp.drag_exchange = scene.gas.drag_exchange;
     cp.lift = scene.gas.lift;
     cp.porosity_3d = scene.gas.porosity_3d;
     coupling_ = std::make_unique<Coupling>(grid, cp);

@@ -123,10 +123,14 @@ double Coupling::vorticity_from_corners(double x, double y) const {
 
 void Coupling::prepare_drag(Particles& p, const GasSolver& gas) {
   parallel_blocks(threads_, static_cast<long>(p.size()), [&](long lo, long hi) {
+    CellShares shares;
     for (long k = lo; k < hi; ++k) {
       double ux, uy;
       gas.velocity_at(p.x[k], p.y[k], ux, uy);
-      const double eps = porosity_[cell_of(p.x[k], p.y[k])];
+      exchange_cells(p, k, shares);
+      double eps = 0;  // the porosity seen: the exchange cells' weighted mean
+      for (int n = 0; n < shares.count; ++n) eps += shares.weight[n] * porosity_[shares.cell[n]];
+      eps /= shares.total;
       // |u - v| as the root of the sum of squares: slips are far from
       // overflow (1e154 m/s), and std::hypot's care for it took 2.3 % of
       // the paper's horizontal 30 m/s / 0.24 case (perf), 23 ns a call.
@@ -179,22 +183,34 @@ void Coupling::feed_gas(const Particles& p, GasSolver& gas) const {
   // (K fluid_dt / (rho eps) ~ 2 at Table 1's values). The particles then
   // feel beta (u_new - v) over the next sub-steps, with the same beta:
   // the momentum the two exchange balances.
+  // Each particle's share goes to its exchange cells (gas.drag_exchange).
   const double inv_volume = 1.0 / grid_.cell_volume();
+  CellShares shares;
   for (std::size_t k = 0; k < p.size(); ++k) {
-    const int c = cell_of(p.x[k], p.y[k]);
-    gas.drag_x[c] += p.gas_beta[k] * (p.gas_ux[k] - p.vx[k]) * inv_volume;
-    gas.drag_y[c] += p.gas_beta[k] * (p.gas_uy[k] - p.vy[k]) * inv_volume;
-    gas.drag_coefficient[c] += p.gas_beta[k] * inv_volume;
+    exchange_cells(p, static_cast<long>(k), shares);
+    const double per_weight = inv_volume / shares.total;
+    for (int m = 0; m < shares.count; ++m) {
+      const int c = shares.cell[m];
+      const double w = shares.weight[m] * per_weight;
+      gas.drag_x[c] += p.gas_beta[k] * (p.gas_ux[k] - p.vx[k]) * w;
+      gas.drag_y[c] += p.gas_beta[k] * (p.gas_uy[k] - p.vy[k]) * w;
+      gas.drag_coefficient[c] += p.gas_beta[k] * w;
+    }
   }
   // The lift forces' reaction, explicit (the fluid torque's is left out:
   // the gas carries no angular momentum of its own here).
   if (params_.lift.magnus || params_.lift.saffman_mei)
     for (std::size_t k = 0; k < p.size(); ++k) {
-      const int c = cell_of(p.x[k], p.y[k]);
       double fx, fy, torque;
       lift_of(p, static_cast<long>(k), fx, fy, torque);
-      gas.drag_x[c] += fx * inv_volume;
-      gas.drag_y[c] += fy * inv_volume;
+      exchange_cells(p, static_cast<long>(k), shares);
+      const double per_weight = inv_volume / shares.total;
+      for (int m = 0; m < shares.count; ++m) {
+        const int c = shares.cell[m];
+        const double w = shares.weight[m] * per_weight;
+        gas.drag_x[c] += fx * w;
+        gas.drag_y[c] += fy * w;
+      }
     }
   gas.porosity = porosity_;
 }

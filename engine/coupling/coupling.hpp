@@ -13,6 +13,11 @@
 // periodic particle ends the kernel wraps across x = length, where the
 // particles' images are. The gas solver gets the same field.
 //
+// The exchange (gas.drag_exchange, porosity_kernel.hpp): eq. (18) as
+// written sums each particle's drag into the cell holding its centre, and
+// the particle sees that cell's porosity; kernel shares both out over the
+// porosity kernel's cells with its weights.
+//
 // Timing. At each fluid step (every fluid_dt) the coupling takes, for each
 // particle, its porosity and the drag coefficient beta = |f_f| / |u - v|
 // at the present slip; the gas advances with the drag of that moment
@@ -49,6 +54,7 @@ struct CouplingParams {
   bool pressure_gradient_force = false;
   DragLaw drag = DragLaw::di_felice;
   PorosityKernel porosity = PorosityKernel::paper_3x3;
+  DragExchange drag_exchange = DragExchange::cell;
   LiftModels lift;  // engine/coupling/lift.hpp; none: no such work at all
   Porosity3d porosity_3d = Porosity3d::slab;
 };
@@ -58,7 +64,10 @@ class Coupling {
   Coupling(const GasGrid& grid, const CouplingParams& params);
 
   // Solid volume per cell and the cell porosity field (eq. 19).
-  void update_porosity(const Particles& p, bool periodic) { compute_porosity(p, periodic, solid_volume_, porosity_); }
+  void update_porosity(const Particles& p, bool periodic) {
+    periodic_ = periodic;
+    compute_porosity(p, periodic, solid_volume_, porosity_);
+  }
   void compute_porosity(const Particles& p, bool periodic, std::vector<double>& solid,
                         std::vector<double>& porosity) const;
   // Before a gas step: each particle's porosity, the gas velocity at its
@@ -111,6 +120,17 @@ class Coupling {
     lift_forces({p.lift_magnus[k], p.lift_saffman[k], p.lift_torque[k]}, p.gas_ux[k] - p.vx[k],
                 p.gas_uy[k] - p.vy[k], p.gas_vorticity[k], p.omega[k], fx, fy, torque);
   }
+  // The cells particle k exchanges drag with, and their weights
+  // (gas.drag_exchange): the kernel's, or the cell holding its centre.
+  void exchange_cells(const Particles& p, long k, CellShares& shares) const {
+    if (params_.drag_exchange == DragExchange::kernel) {
+      porosity_cells_(grid_, p.x[k], p.y[k], periodic_, shares);
+      return;
+    }
+    shares.clear();
+    shares.add(cell_of(p.x[k], p.y[k]), 1.0);
+  }
+  bool periodic_ = false;  // as update_porosity last had it
   int threads_ = 1;
 };
 

@@ -42,6 +42,22 @@ inline std::string_view porosity_kernel_name(PorosityKernel kernel) {
   return name_of(porosity_kernel_names, kernel);
 }
 
+// How each particle's drag reaches the gas (eq. 18) and which porosity its
+// drag law sees (gas.drag_exchange; engine/coupling/coupling.hpp).
+//   cell: eq. (18) as written, the drag summed into the cell that holds
+//     the particle's centre, and that cell's porosity seen.
+//   kernel: the porosity kernel's cells and weights for both: the drag
+//     shared among the cells the particle's volume went to, and the
+//     porosity seen their weighted mean. With a kernel continuous in the
+//     position (smooth) nothing the gas receives jumps as a centre crosses
+//     a face.
+enum class DragExchange { cell, kernel };
+
+inline constexpr NameTable<DragExchange, 2> drag_exchange_names = {{
+    {"cell", DragExchange::cell},
+    {"kernel", DragExchange::kernel},
+}};
+
 // The cells one particle contributes to, and their weights.
 struct CellShares {
   static constexpr int max_cells = 16;  // room for a 4 x 4 stencil

@@ -39,6 +39,7 @@
 
 #include "engine/gas/gas_lines.hpp"
 #include "engine/gas/gas_pressure.hpp"
+#include "engine/gas/limited_linear.hpp"
 
 namespace pneumap {
 
@@ -118,8 +119,8 @@ struct GasSolver::Work {
     const std::size_t nu = static_cast<std::size_t>(g.nx + 1) * g.ny;
     const std::size_t nv = static_cast<std::size_t>(g.nx) * (g.ny + 1);
     const std::size_t nc = static_cast<std::size_t>(g.nx) * g.ny;
-    for (auto* a : {&eps_u, &eps_u_old, &flux_u, &d_u, &u_prev, &du}) a->assign(nu, 0.0);
-    for (auto* a : {&eps_v, &eps_v_old, &flux_v, &d_v, &v_prev, &dv}) a->assign(nv, 0.0);
+    for (auto* a : {&eps_u, &eps_u_old, &eps_u_older, &flux_u, &d_u, &u_prev, &du, &deferred_u}) a->assign(nu, 0.0);
+    for (auto* a : {&eps_v, &eps_v_old, &eps_v_older, &flux_v, &d_v, &v_prev, &dv, &deferred_v}) a->assign(nv, 0.0);
     for (auto* a : {&mass_source, &p_corr, &p_prev}) a->assign(nc, 0.0);
     p_outlet.assign(g.ny, 0.0);
     zero_row.assign(g.nx + 1, 0.0);
@@ -127,6 +128,10 @@ struct GasSolver::Work {
     for (auto* m : {&mom_v, &still_v, &kept_v}) m->resize(g.nx, g.ny + 1);
   }
   std::vector<double> eps_u, eps_v, eps_u_old, eps_v_old;  // face porosity, now and last step
+  std::vector<double> eps_u_older, eps_v_older;            // and the step before (bdf2)
+  // limited_linear: each control volume's deferred convection, the limited
+  // part of its net inflow at the iterate (N/m), a source in b.
+  std::vector<double> deferred_u, deferred_v;
   std::vector<double> flux_u, flux_v;  // kg/(m s): rho eps_f u h through each face
   // The parts of the momentum equations that stay fixed through a step's
   // iterations: in aE..aS the diffusion, in aP the diffusion, the transient
@@ -176,8 +181,11 @@ GasSolver::GasSolver(const GasGrid& grid, const GasSettings& settings) : grid_(g
   drag_y.assign(nc, 0.0);
   drag_coefficient.assign(nc, 0.0);
   porosity_old_.assign(nc, 1.0);
+  porosity_older_.assign(nc, 1.0);
   u_old_.assign(nu, 0.0);
   v_old_.assign(nv, 0.0);
+  u_older_.assign(nu, 0.0);
+  v_older_.assign(nv, 0.0);
   work_ = std::make_unique<Work>(grid);
   work_->arm_u.assign(nu, 0.0);
   work_->arm_v.assign(nv, 0.0);
@@ -199,9 +207,10 @@ void GasSolver::checkpoint(StateArchive& a) {
   a.section("gas");
   a.io(u), a.io(v), a.io(p), a.io(porosity), a.io(drag_x), a.io(drag_y), a.io(drag_coefficient);
   a.io(porosity_old_), a.io(u_old_), a.io(v_old_), a.io(have_porosity_old_), a.io(last_dt_);
+  a.io(porosity_older_), a.io(u_older_), a.io(v_older_), a.io(steps_since_start_);
   a.io(last_mass_imbalance_), a.io(inlet_fraction_);
   Work& w = *work_;
-  for (auto* f : {&w.eps_u, &w.eps_v, &w.eps_u_old, &w.eps_v_old, &w.flux_u, &w.flux_v, &w.arm_u, &w.arm_v, &w.d_u,
+  for (auto* f : {&w.eps_u, &w.eps_v, &w.eps_u_old, &w.eps_v_old, &w.eps_u_older, &w.eps_v_older, &w.flux_u, &w.flux_v, &w.arm_u, &w.arm_v, &w.d_u,
                   &w.d_v, &w.p_outlet, &w.mass_source, &w.p_corr, &w.u_prev, &w.v_prev, &w.p_prev, &w.du, &w.dv})
     a.io(*f);
   for (FivePointSystem* m : {&w.still_u, &w.still_v, &w.mom_u, &w.mom_v, &w.kept_u, &w.kept_v}) {
@@ -223,6 +232,7 @@ void GasSolver::start_uniform() {
   // The first step takes its own porosity as the previous one: the bed was
   // there before the gas started, it did not appear in one step.
   have_porosity_old_ = false;
+  steps_since_start_ = 0;
   work_->have_history = false;
   work_->extrapolation_won = true;
   work_->steps_to_review = 0;
@@ -307,10 +317,11 @@ void GasSolver::warm_start(double dt, bool extrapolate) {
 void GasSolver::face_porosities() {
   Work& w = *work_;
   const int nx = grid_.nx, ny = grid_.ny;
-  for (int pass = 0; pass < 2; ++pass) {
-    const std::vector<double>& eps = pass == 0 ? porosity : porosity_old_;
-    std::vector<double>& eu = pass == 0 ? w.eps_u : w.eps_u_old;
-    std::vector<double>& ev = pass == 0 ? w.eps_v : w.eps_v_old;
+  const int passes = settings_.time_scheme == GasTimeScheme::bdf2 ? 3 : 2;
+  for (int pass = 0; pass < passes; ++pass) {
+    const std::vector<double>& eps = pass == 0 ? porosity : pass == 1 ? porosity_old_ : porosity_older_;
+    std::vector<double>& eu = pass == 0 ? w.eps_u : pass == 1 ? w.eps_u_old : w.eps_u_older;
+    std::vector<double>& ev = pass == 0 ? w.eps_v : pass == 1 ? w.eps_v_old : w.eps_v_older;
     for (int j = 0; j < ny; ++j) {
       const double* row = eps.data() + nx * j;
       double* f = eu.data() + (nx + 1) * j;
@@ -343,13 +354,28 @@ void GasSolver::face_porosities() {
 // rho eps_old (u - u_old)/dt + div(rho eps u u) - u div(rho eps u) to the
 // convective flux's interpolation, and the latter form (Patankar 5.9-5.10)
 // keeps aP >= sum(a_nb) while the iterations have not yet reached
-// continuity.
+// continuity. BDF2 the same way: rho (c0 (eps u)^{n+1} + c1 (eps u)^n
+// + c2 (eps u)^{n-1}) / dt less u^{n+1} times continuity's own
+// rho (c0 eps^{n+1} + c1 eps^n + c2 eps^{n-1}) / dt leaves
+//   rho (-c1 eps^n (u^{n+1} - u^n) - c2 eps^{n-1} (u^{n+1} - u^{n-1})) / dt:
+// a_old = -c1 rho eps^n h^2/dt and a_older = -c2 rho eps^{n-1} h^2/dt in
+// aP, a_old u^n + a_older u^{n-1} in b (a_older < 0; their sum is
+// c0 rho eps h^2/dt at a steady eps, positive while eps^n / eps^{n-1}
+// exceeds omega^2 / (1 + omega)^2, 0.2 at the largest growth of a step).
 //
 // rho eps g and -F (the drag of eq. 18, the average of the two cells
 // beside the face), with -K (u - u_sampled) implicit where given.
+GasSolver::TimeWeights GasSolver::time_weights(double dt) const {
+  const bool second_order = settings_.time_scheme == GasTimeScheme::bdf2 && steps_since_start_ > 0 && last_dt_ > 0;
+  const double omega = second_order ? dt / last_dt_ : 0.0;  // 0: Euler's weights
+  return {(1 + 2 * omega) / (1 + omega), -(1 + omega), omega * omega / (1 + omega)};
+}
+
 void GasSolver::prepare_momentum(double dt) {
   Work& w = *work_;
   const int nx = grid_.nx, ny = grid_.ny, su = nx + 1;
+  const TimeWeights tw = weights_;
+  const bool older = tw.older != 0.0;
   const double h = grid_.h, vol = h * h;
   const double rho = settings_.density, mu = settings_.viscosity;
   const bool pipe = settings_.boundary == GasBoundary::pipe;
@@ -396,14 +422,16 @@ void GasSolver::prepare_momentum(double dt) {
         aN += mu * eu[f + su] / 3.0;
         diffusion += 3.0 * mu * eP;
       }
-      const double a0 = rho * w.eps_u_old[f] * vol / dt;  // d(rho eps u)/dt
+      const double a_old = -tw.old * rho * w.eps_u_old[f] * vol / dt;  // d(rho eps u)/dt
+      const double a_older = older ? -tw.older * rho * w.eps_u_older[f] * vol / dt : 0.0;
       const double K = 0.5 * (drag_coefficient[cw] + drag_coefficient[ce]) * vol;  // -K (u - u_sampled)
-      fixed_u.aP[f] = diffusion + a0 + K;
+      fixed_u.aP[f] = diffusion + a_old + a_older + K;
       fixed_u.aE[f] = aE;
       fixed_u.aW[f] = aW;
       fixed_u.aN[f] = aN;
       fixed_u.aS[f] = aS;
-      b += (a0 + K) * u_old_[f];
+      b += (a_old + K) * u_old_[f];
+      if (older) b += a_older * u_older_[f];
       b += rho * eP * settings_.gravity[0] * vol;
       b -= 0.5 * (drag_x[cw] + drag_x[ce]) * vol;
       fixed_u.b[f] = b;
@@ -444,15 +472,16 @@ void GasSolver::prepare_momentum(double dt) {
         aE += mu * ev[f + 1] / 3.0;
         diffusion += 3.0 * mu * eP;
       }
-      const double a0 = rho * w.eps_v_old[f] * vol / dt;
+      const double a_old = -tw.old * rho * w.eps_v_old[f] * vol / dt;
+      const double a_older = older ? -tw.older * rho * w.eps_v_older[f] * vol / dt : 0.0;
       const double K = 0.5 * (drag_coefficient[cs] + drag_coefficient[cn]) * vol;
-      fixed_v.aP[f] = diffusion + a0 + K;
+      fixed_v.aP[f] = diffusion + a_old + a_older + K;
       fixed_v.aE[f] = aE;
       fixed_v.aW[f] = aW;
       fixed_v.aN[f] = aN;
       fixed_v.aS[f] = aS;
-      fixed_v.b[f] = (a0 + K) * v_old_[f] + rho * eP * settings_.gravity[1] * vol -
-                0.5 * (drag_y[cs] + drag_y[cn]) * vol;
+      fixed_v.b[f] = (a_old + K) * v_old_[f] + (older ? a_older * v_older_[f] : 0.0) +
+                     rho * eP * settings_.gravity[1] * vol - 0.5 * (drag_y[cs] + drag_y[cn]) * vol;
       w.arm_v[f] = eP * h;
     }
 }
@@ -519,6 +548,40 @@ inline double complete(const RowView& row, int k, double inv_alpha, double cross
 
 }  // namespace
 
+// limited_linear: the deferred convection of the u and v control volumes
+// at the current iterate (limited_linear.hpp), with the CV faces' mass
+// fluxes that assemble_u and assemble_v give upwind's coefficients.
+void GasSolver::limited_linear_u() {
+  Work& w = *work_;
+  const int nx = grid_.nx, ny = grid_.ny, su = nx + 1;
+  const bool pipe = settings_.boundary == GasBoundary::pipe;
+  const double* Fu = w.flux_u.data();
+  const double* Fv = w.flux_v.data();
+  gas_detail::limited_linear_sources(
+      u.data(), su, ny, [&](int i, int j) { return 0.5 * (Fu[i + su * j] + Fu[i + 1 + su * j]); },
+      [&](int i, int j) {
+        const double* Fn = Fv + nx * (j + 1);  // the v faces between rows j and j + 1
+        if (i == 0) return 0.0;                 // the inlet, or a cavity wall
+        if (i == nx) return pipe ? Fn[nx - 1] : 0.0;
+        return 0.5 * (Fn[i - 1] + Fn[i]);
+      },
+      w.deferred_u.data());
+}
+
+void GasSolver::limited_linear_v() {
+  Work& w = *work_;
+  const int nx = grid_.nx, ny = grid_.ny, su = nx + 1;
+  const double* Fu = w.flux_u.data();
+  const double* Fv = w.flux_v.data();
+  gas_detail::limited_linear_sources(
+      v.data(), nx, ny + 1,
+      [&](int i, int j) {
+        if (j == 0 || j == ny) return 0.0;  // the walls
+        return 0.5 * (Fu[i + 1 + su * (j - 1)] + Fu[i + 1 + su * j]);
+      },
+      [&](int i, int j) { return 0.5 * (Fv[i + nx * j] + Fv[i + nx * (j + 1)]); }, w.deferred_v.data());
+}
+
 // The x-momentum equation (17) on the control volume of each u face, from
 // cell centre i-1 to cell centre i. Returns the L1 residual of the
 // unrelaxed equations at the current u (N/m).
@@ -533,9 +596,11 @@ double GasSolver::assemble_u() {
   const int nx = grid_.nx, ny = grid_.ny, su = nx + 1;
   const double inv_alpha = 1.0 / settings_.relax_velocity;
   const bool pipe = settings_.boundary == GasBoundary::pipe;
+  if (settings_.convection == GasConvection::limited_linear) limited_linear_u();  // else deferred_u stays 0
   double residual = 0;
   for (int j = 0; j < ny; ++j) {
     const RowView row(st, m, su * j);
+    const double* deferred = w.deferred_u.data() + su * j;
     const double* Fu = w.flux_u.data() + su * j;        // this row's u faces
     const double* Fn = w.flux_v.data() + nx * (j + 1);  // the v faces above its cells
     const double* Fs = w.flux_v.data() + nx * j;        // and below
@@ -556,7 +621,7 @@ double GasSolver::assemble_u() {
       const double Fe = 0.5 * (Fu[i] + Fu[i + 1]), Fw = 0.5 * (Fu[i - 1] + Fu[i]);
       const double Fnf = 0.5 * (Fn[i - 1] + Fn[i]), Fsf = 0.5 * (Fs[i - 1] + Fs[i]);
       row_residual += complete(row, i, inv_alpha, pipe ? 1.0 : 0.0, std::max(-Fe, 0.0), std::max(Fw, 0.0), std::max(-Fnf, 0.0),
-                           std::max(Fsf, 0.0), arm[i] * (pr[i - 1] - pr[i]), ur[i], ur[i + 1], ur[i - 1], uN[i],
+                           std::max(Fsf, 0.0), arm[i] * (pr[i - 1] - pr[i]) + deferred[i], ur[i], ur[i + 1], ur[i - 1], uN[i],
                            uS[i]);
     }
     residual += row_residual;
@@ -564,7 +629,7 @@ double GasSolver::assemble_u() {
       const int i = nx;
       const double Fw = 0.5 * (Fu[i - 1] + Fu[i]);
       residual += complete(row, i, inv_alpha, pipe ? 1.0 : 0.0, 0.0, std::max(Fw, 0.0), std::max(-Fn[nx - 1], 0.0),
-                           std::max(Fs[nx - 1], 0.0), arm[i] * (pr[nx - 1] - w.p_outlet[j]), ur[i], 0.0, ur[i - 1],
+                           std::max(Fs[nx - 1], 0.0), arm[i] * (pr[nx - 1] - w.p_outlet[j]) + deferred[i], ur[i], 0.0, ur[i - 1],
                            uN[i], uS[i]);
     }
   }
@@ -582,6 +647,7 @@ double GasSolver::assemble_v() {
   const int nx = grid_.nx, ny = grid_.ny, su = nx + 1;
   const double inv_alpha = 1.0 / settings_.relax_velocity;
   const bool pipe = settings_.boundary == GasBoundary::pipe;
+  if (settings_.convection == GasConvection::limited_linear) limited_linear_v();  // else deferred_v stays 0
   double residual = 0;
   for (int j : {0, ny}) {  // the walls keep v = 0
     const RowView row(st, m, nx * j);
@@ -600,11 +666,12 @@ double GasSolver::assemble_v() {
     const double* ps = p.data() + nx * (j - 1);
     const double* pn = p.data() + nx * j;
     const double* vr = v.data() + nx * j;
+    const double* deferred = w.deferred_v.data() + nx * j;
     auto face = [&](int i, double cE, double vE, double vW) {
       const double Fnf = 0.5 * (Fv[i] + Fv[i + nx]), Fsf = 0.5 * (Fv[i - nx] + Fv[i]);
       const double Fw = 0.5 * (Fe_lo[i - 1] + Fe_hi[i - 1]);
       return complete(row, i, inv_alpha, pipe ? 1.0 : 0.0, cE, std::max(Fw, 0.0), std::max(-Fnf, 0.0), std::max(Fsf, 0.0),
-                      arm[i] * (ps[i] - pn[i]), vr[i], vE, vW, vr[i + nx], vr[i - nx]);
+                      arm[i] * (ps[i] - pn[i]) + deferred[i], vr[i], vE, vW, vr[i + nx], vr[i - nx]);
     };
     double row_residual = 0;
 #pragma omp simd reduction(+ : row_residual)
@@ -684,24 +751,29 @@ void GasSolver::refactor_pressure_correction(bool may_keep) {
 }
 
 // Eq. (16) times rho over each cell, with the current fluxes:
-//   rho (eps - eps_old) h^2 / dt + sum over the faces of the outward flux.
+//   rho (eps - eps_old) h^2 / dt + sum over the faces of the outward flux
+// (bdf2: rho (c0 eps + c1 eps_old + c2 eps_older) h^2 / dt).
 // Stores minus it, the source of the pressure correction; returns the
 // largest |imbalance| (kg/(m s)).
 double GasSolver::continuity_source(double dt) {
   Work& w = *work_;
   const int nx = grid_.nx, ny = grid_.ny, su = nx + 1;
   const double storage = settings_.density * grid_.h * grid_.h / dt;
+  const TimeWeights tw = weights_;
+  const double c0 = tw.now, c1 = tw.old, c2 = tw.older;
   double largest = 0;
   for (int j = 0; j < ny; ++j) {
     const double* eps = porosity.data() + nx * j;
     const double* eps_old = porosity_old_.data() + nx * j;
+    const double* eps_older = porosity_older_.data() + nx * j;
     const double* Fu = w.flux_u.data() + su * j;  // face i is the cell's west, i + 1 its east
     const double* Fs = w.flux_v.data() + nx * j;  // and the v faces below
     const double* Fn = Fs + nx;                   // and above
     double* source = w.mass_source.data() + nx * j;
 #pragma omp simd reduction(max : largest)
     for (int i = 0; i < nx; ++i) {
-      const double imbalance = storage * (eps[i] - eps_old[i]) + Fu[i + 1] - Fu[i] + Fn[i] - Fs[i];
+      const double imbalance =
+          storage * (c0 * eps[i] + c1 * eps_old[i] + c2 * eps_older[i]) + Fu[i + 1] - Fu[i] + Fn[i] - Fs[i];
       source[i] = -imbalance;
       largest = std::max(largest, std::abs(imbalance));
     }
@@ -809,8 +881,13 @@ GasStepReport GasSolver::step(double dt) {
     porosity_old_ = porosity;
     have_porosity_old_ = true;
   }
+  if (steps_since_start_ > 0) {  // u_old_ holds the last step's start, u^{n-1}
+    std::swap(u_older_, u_old_);
+    std::swap(v_older_, v_old_);
+  }
   u_old_ = u;
   v_old_ = v;
+  weights_ = time_weights(dt);  // before last_dt_ becomes this step's
   face_porosities();
   prepare_momentum(dt);
   // The residual of the fields as the last step left them, to weigh the
@@ -906,7 +983,9 @@ GasStepReport GasSolver::step(double dt) {
 
   mass_fluxes();
   last_mass_imbalance_ = continuity_source(dt) * grid_.thickness;
+  std::swap(porosity_older_, porosity_old_);
   porosity_old_ = porosity;
+  ++steps_since_start_;
 
   // x * 0 is 0 for every finite x and NaN for an infinite or NaN one, so
   // a sum of them says whether all are finite (in vectorised passes).

@@ -6,10 +6,11 @@
 //   d(rho eps u)/dt + div(rho eps u u) = -eps grad P + mu lap(eps u)
 //                                        + rho eps g - F              (17)
 //
-// First-order upwind convection, central diffusion, implicit Euler in
-// time, outer iterations until the mass and momentum residuals fall below
-// a tolerance: SIMPLE's, or SIMPLE's with PISO's second pressure
-// corrector in each (Issa 1986; GasAlgorithm).
+// Upwind or limited linear convection (GasConvection), central
+// diffusion, implicit Euler or BDF2 in time (GasTimeScheme), outer
+// iterations until the mass and momentum residuals fall below a
+// tolerance: SIMPLE's, or SIMPLE's with PISO's second pressure corrector
+// in each (Issa 1986; GasAlgorithm).
 //
 // Grid: nx x ny square cells of side h over [0, length] x [0, width].
 // Pressure, porosity and the interphase source live at cell centres
@@ -63,6 +64,32 @@ enum class GasBoundary { pipe, lid_driven_cavity };
 // converged fields are the same discrete solution.
 enum class GasAlgorithm { simple, piso };
 
+// The time derivatives of eqs. (16) and (17), the same scheme in both.
+//   euler: implicit Euler, (y^{n+1} - y^n) / dt: first order; it damps a
+//     resolved fluctuation of frequency w by 1 / |1 + i w dt| a step.
+//   bdf2: the second-order backward difference on the last three time
+//     levels, for a step dt after one of dt_old (omega = dt / dt_old):
+//       dy/dt = (c0 y^{n+1} + c1 y^n + c2 y^{n-1}) / dt,
+//       c0 = (1 + 2 omega)/(1 + omega), c1 = -(1 + omega),
+//       c2 = omega^2 / (1 + omega)
+//     (Hairer & Wanner's variable-step BDF2; omega = 1: 3/2, -2, 1/2).
+//     The first step after the gas starts has no y^{n-1} and is Euler's
+//     (omega = 0 gives it). Second order, A-stable.
+enum class GasTimeScheme { euler, bdf2 };
+
+// The convective face value of the momentum equations (17).
+//   upwind: the upstream node's value, first order (numerical diffusion
+//     |F| h / 2 at a cell's face).
+//   limited_linear: the linear (central) face value limited by van Leer's
+//     harmonic limiter (1974), u_U + a b / (a + b) where a = u_U - u_UU and
+//     b = u_D - u_U have one sign, u_U where they differ (an extremum):
+//     second order where the field is smooth, bounded (TVD: no new
+//     extrema) across steps. Taken by deferred correction: upwind in the
+//     matrix, the limited part in the source at the iterate, so the outer
+//     iterations converge to the limited scheme's discrete solution.
+//     Within a cell of a boundary, where u_UU would lie beyond it, upwind.
+enum class GasConvection { upwind, limited_linear };
+
 struct GasSettings {
   double density = 1.205;     // kg/m^3
   double viscosity = 1.8e-5;  // Pa s
@@ -91,6 +118,8 @@ struct GasSettings {
   double tolerance = 1e-6;
   int max_iterations = 500;
   GasAlgorithm algorithm = GasAlgorithm::piso;
+  GasTimeScheme time_scheme = GasTimeScheme::euler;
+  GasConvection convection = GasConvection::upwind;
   // Start each step (from the second) with a pressure correction of the
   // first iterate, before the first momentum solve (gas_solver.cpp, step
   // 1b). With particles the continuity source rho (eps - eps_old) h^2/dt
@@ -150,9 +179,10 @@ class GasSolver {
   GasSolver(GasSolver&&) noexcept;
   GasSolver& operator=(GasSolver&&) noexcept;
 
-  // Advances the fields by one implicit Euler step of dt from the current
+  // Advances the fields by one step of dt (GasTimeScheme) from the current
   // state, with the porosity and source now in porosity / drag_x / drag_y.
-  // The porosity of the previous step is remembered for d(eps)/dt.
+  // The porosities and velocities of the previous steps are remembered
+  // for the time derivatives.
   GasStepReport step(double dt);
 
   // What the pressure forces' round-off leaves of the momentum residual
@@ -237,7 +267,10 @@ class GasSolver {
   // pressure-correction factorisation, solver work arrays): gas_solver.cpp.
   struct Work;
   std::vector<double> porosity_old_, u_old_, v_old_;
+  // The level before those (BDF2): eps^{n-1}, u^{n-1}, v^{n-1}.
+  std::vector<double> porosity_older_, u_older_, v_older_;
   bool have_porosity_old_ = false;
+  long steps_since_start_ = 0;  // fluid steps since start_uniform()
   double last_dt_ = 0;
   double last_mass_imbalance_ = 0;
   double inlet_fraction_ = 1.0;  // set_inlet_fraction
@@ -245,7 +278,16 @@ class GasSolver {
 
   bool extrapolates() const;
   void warm_start(double dt, bool extrapolate);
+  // The weights c0, c1, c2 of the time derivative (GasTimeScheme) for a
+  // step of dt.
+  struct TimeWeights {
+    double now, old, older;
+  };
+  TimeWeights time_weights(double dt) const;
+  TimeWeights weights_{1, -1, 0};  // this step's
   void face_porosities();
+  void limited_linear_u();
+  void limited_linear_v();
   void prepare_momentum(double dt);
   void mass_fluxes();
   double assemble_u();
