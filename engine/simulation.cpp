@@ -157,6 +157,8 @@ void Simulation::checkpoint(StateArchive& a) {
   a.io(g.max_mass_residual), a.io(g.max_momentum_residual), a.io(g.max_continuity_ratio), a.io(g.max_cfl);
   a.io(g.wall_seconds), a.io(g.pressure_drop_integral), a.io(g.pressure_drop_square_integral), a.io(g.fluid_time);
   a.io(g.min_fluid_dt), a.io(g.max_fluid_dt);
+  a.io(g.window_from), a.io(g.window_pressure_drop_integral), a.io(g.window_pressure_drop_square_integral);
+  a.io(g.window_time);
   p_.checkpoint(a);
   neighbours_.checkpoint(a);
   bool has_gas = gas_ != nullptr;
@@ -283,6 +285,11 @@ void Simulation::fluid_step() {
     g.pressure_drop_integral += drop * fluid_dt;
     g.pressure_drop_square_integral += drop * drop * fluid_dt;
     g.fluid_time += fluid_dt;
+    if (time() >= g.window_from - 0.5 * dt_) {
+      g.window_pressure_drop_integral += drop * fluid_dt;
+      g.window_pressure_drop_square_integral += drop * drop * fluid_dt;
+      g.window_time += fluid_dt;
+    }
   }
   const double inflow = gas_->inflow_rate();
   if (inflow > 0) g.max_continuity_ratio = std::max(g.max_continuity_ratio, gas_->mass_imbalance() / inflow);

@@ -50,16 +50,34 @@ struct GasWatch {
   double pressure_drop_square_integral = 0;  // Pa^2 s
   double fluid_time = 0;              // s, the fluid steps' durations summed
   double min_fluid_dt = 0, max_fluid_dt = 0;  // s
+  // The same three over the fluid steps that start at or after
+  // window_from (Simulation::set_pressure_window; the classification
+  // window in a study): the flow as it is labelled, without the gas
+  // start's blow through the settled bed, whose pressure (hundreds of kPa
+  // for tens of ms at 30 m/s) outweighs a conveying drop of hundreds of Pa
+  // in the means since gas.start.
+  double window_from = 0;             // s
+  double window_pressure_drop_integral = 0;         // Pa s
+  double window_pressure_drop_square_integral = 0;  // Pa^2 s
+  double window_time = 0;                           // s
 
   // The time means since gas.start (fluid steps of different lengths, with
   // fluid_dt: auto, weigh by their length).
   double pressure_drop_mean() const { return fluid_time > 0 ? pressure_drop_integral / fluid_time : 0.0; }
   // The standard deviation of the per-step drop over the fluid steps since
   // gas.start; max(0, .) guards the rounding of a noiseless run.
-  double pressure_noise() const {
-    if (fluid_time <= 0) return 0.0;
-    const double mean = pressure_drop_mean();
-    return std::sqrt(std::max(0.0, pressure_drop_square_integral / fluid_time - mean * mean));
+  double pressure_noise() const { return deviation(pressure_drop_integral, pressure_drop_square_integral, fluid_time); }
+  // Over the window (window_from on).
+  double window_pressure_drop_mean() const {
+    return window_time > 0 ? window_pressure_drop_integral / window_time : 0.0;
+  }
+  double window_pressure_noise() const {
+    return deviation(window_pressure_drop_integral, window_pressure_drop_square_integral, window_time);
+  }
+  static double deviation(double integral, double square_integral, double time) {
+    if (time <= 0) return 0.0;
+    const double mean = integral / time;
+    return std::sqrt(std::max(0.0, square_integral / time - mean * mean));
   }
 };
 
@@ -108,6 +126,9 @@ class Simulation {
   // Every sum is added in the one-thread order, so a run is the same to the
   // bit on any n.
   void set_threads(int n);
+  // The pressure drop's window means start at t (GasWatch::window_from;
+  // default 0, every fluid step).
+  void set_pressure_window(double t) { gas_watch_.window_from = t; }
   int threads() const { return threads_; }
 
   double time() const { return static_cast<double>(steps_) * dt_; }

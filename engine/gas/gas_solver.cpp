@@ -22,7 +22,11 @@
 //      d. u += d (p'_W - p'_E), p += relax_pressure p';
 //      e. piso only: u += sum(a_nb u'_nb) / aP with the u' of d (the part
 //         of the velocity correction SIMPLE leaves out), then c and d
-//         again (Issa 1986's second corrector).
+//         again (Issa 1986's second corrector; piso_correctors > 2 repeats
+//         e with the whole change of the corrector before).
+//      An iteration whose iterate already meets both tolerances when its
+//      equations are assembled (b) ends there: its sweep and corrections
+//      would only confirm the iterate.
 // The velocities of 3d satisfy the discrete eq. (16) to round-off whatever
 // the momentum residual, so mass_imbalance() checks the discretisation,
 // not the convergence.
@@ -149,6 +153,7 @@ struct GasSolver::Work {
   PressureCorrection pressure;
   std::vector<double> u_prev, v_prev, p_prev;  // the step before last, for the warm start
   std::vector<double> du, dv;          // the last velocity correction d (p'_W - p'_E)
+  std::vector<double> nb_u, nb_v;      // a PISO corrector's neighbour increments, when another follows
   bool have_history = false;
   double last_cfl = 0;
   // The start's verdict (step 1): whether the extrapolation won the last
@@ -823,8 +828,12 @@ void GasSolver::correct() {
 // u'_P = (sum(a_nb u'_nb) + arm (p'_W - p'_E)) / aP. SIMPLE keeps only the
 // pressure term; this adds the rest, with the coefficients of the
 // momentum solve (a fixed face has none, and its u' is 0).
-void GasSolver::neighbour_correction() {
+void GasSolver::neighbour_correction(bool record) {
   Work& w = *work_;
+  if (record && w.nb_u.size() != u.size()) {
+    w.nb_u.assign(u.size(), 0.0);
+    w.nb_v.assign(v.size(), 0.0);
+  }
   const int nx = grid_.nx, ny = grid_.ny, su = nx + 1;
   const FivePointSystem& mu = w.mom_u;
   const double* du = w.du.data();
@@ -839,11 +848,17 @@ void GasSolver::neighbour_correction() {
     const double* dN = j + 1 < ny ? d + su : w.zero_row.data();  // no neighbour: its coefficient is 0
     const double* dS = j > 0 ? d - su : w.zero_row.data();
     double* ur = u.data() + row;
-    for (int i = 1; i < nx; ++i)
-      ur[i] += (aE[i] * d[i + 1] + aW[i] * d[i - 1] + aN[i] * dN[i] + aS[i] * dS[i]) / aP[i];
+    double* nb = record ? w.nb_u.data() + row : nullptr;
+    for (int i = 1; i < nx; ++i) {
+      const double inc = (aE[i] * d[i + 1] + aW[i] * d[i - 1] + aN[i] * dN[i] + aS[i] * dS[i]) / aP[i];
+      ur[i] += inc;
+      if (nb) nb[i] = inc;
+    }
     // The last face: the pipe outlet has no east neighbour; a cavity wall
     // has no coefficients at all.
-    ur[nx] += (aW[nx] * d[nx - 1] + aN[nx] * dN[nx] + aS[nx] * dS[nx]) / aP[nx];
+    const double inc = (aW[nx] * d[nx - 1] + aN[nx] * dN[nx] + aS[nx] * dS[nx]) / aP[nx];
+    ur[nx] += inc;
+    if (nb) nb[nx] = inc;
   }
   const FivePointSystem& mv = w.mom_v;
   const double* dv = w.dv.data();
@@ -853,7 +868,9 @@ void GasSolver::neighbour_correction() {
       const int f = row + i;
       const double east = i + 1 < nx ? mv.aE[f] * dv[f + 1] : 0.0;
       const double west = i > 0 ? mv.aW[f] * dv[f - 1] : 0.0;
-      v[f] += (east + west + mv.aN[f] * dv[f + nx] + mv.aS[f] * dv[f - nx]) / mv.aP[f];
+      const double inc = (east + west + mv.aN[f] * dv[f + nx] + mv.aS[f] * dv[f - nx]) / mv.aP[f];
+      v[f] += inc;
+      if (record) w.nb_v[f] = inc;
     }
   }
 }
@@ -914,12 +931,26 @@ GasStepReport GasSolver::step(double dt) {
   const bool pipe = settings_.boundary == GasBoundary::pipe;
 
   GasStepReport report;
+  double last_rm = std::numeric_limits<double>::infinity();  // the last iteration's predicted mass residual
   for (int it = 0; it < settings_.max_iterations; ++it) {
     mass_fluxes();
     // The u and v equations are independent: two threads when there are.
     double ru = 0, rv = 0;
     const auto assemble = [&] { parallel_pair(threads_, [&] { ru = assemble_u(); }, [&] { rv = assemble_v(); }); };
     assemble();
+    // The iterate already meets both tolerances: its momentum residual,
+    // just assembled, and the mass residual of the prediction it was
+    // corrected from (the correction left continuity exact). The rest of
+    // this iteration (sweep, corrections) would only confirm it; stop
+    // here, the iteration counted.
+    if (it > 0 && (ru + rv) / mom_scale < settings_.tolerance && last_rm / mass_scale < settings_.tolerance) {
+      report.iterations = it + 1;
+      report.mass_residual = last_rm / mass_scale;
+      report.momentum_residual = (ru + rv) / mom_scale;
+      report.converged = std::isfinite(report.momentum_residual);
+      report.finite = report.converged;
+      break;
+    }
     if (it == 0 && unextrapolated >= 0 && unextrapolated < ru + rv) {
       u = u_old_;  // the last step's fields are the better start
       v = v_old_;
@@ -955,13 +986,20 @@ GasStepReport GasSolver::step(double dt) {
     if (refactor_at(it)) refactor_pressure_correction(it == 0);
     mass_fluxes();
     const double rm = pressure_correction(dt);
-    if (settings_.algorithm == GasAlgorithm::piso) {
-      neighbour_correction();
-      mass_fluxes();
-      pressure_correction(dt);
-    }
+    if (settings_.algorithm == GasAlgorithm::piso)
+      for (int c = 1; c < settings_.piso_correctors; ++c) {
+        const bool another = c + 1 < settings_.piso_correctors;
+        neighbour_correction(another);
+        mass_fluxes();
+        pressure_correction(dt);
+        if (another) {  // the whole change of this corrector, for the next one's neighbour term
+          for (std::size_t f = 0; f < w.du.size(); ++f) w.du[f] += w.nb_u[f];
+          for (std::size_t f = 0; f < w.dv.size(); ++f) w.dv[f] += w.nb_v[f];
+        }
+      }
 
     report.iterations = it + 1;
+    last_rm = rm;
     report.mass_residual = rm / mass_scale;
     report.momentum_residual = (ru + rv) / mom_scale;
     if (!std::isfinite(report.mass_residual) || !std::isfinite(report.momentum_residual) || !w.pressure.ok()) {

@@ -143,6 +143,9 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
     const double mean = g.pressure_drop_mean();
     if (mean != 0) j.field("pressure_noise_ratio", g.pressure_noise() / std::abs(mean));
     else j.null_field("pressure_noise_ratio");
+    j.field("pressure_window_start", g.window_from);
+    j.field("pressure_drop_window_mean", g.window_pressure_drop_mean());
+    j.field("pressure_noise_window", g.window_pressure_noise());
     j.end_object();
   }
   j.field("neighbour_rebuilds", sim.neighbour_rebuilds());
@@ -213,6 +216,9 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
   const StabilityFigures fig = stability_figures(s);
   Simulation sim(s, particles);
   sim.set_threads(opt.threads);
+  // The pressure drop's window: the classification window where there is
+  // one, else from the gas start.
+  sim.set_pressure_window(opt.classify_from.value_or(s.gas.start));
 
   // A restart reads the loop's part first: the output files go on from it.
   RunLoop loop;
@@ -414,6 +420,8 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
     // The noise against the mean: the indicator drawn beside the errors (reference value: indicator).
     if (const double mean = sim.gas_watch().pressure_drop_mean(); mean != 0)
       r.metrics.push_back({"pressure_noise_ratio", sim.gas_watch().pressure_noise() / std::abs(mean)});
+    r.metrics.push_back({"pressure_drop_window_mean", sim.gas_watch().window_pressure_drop_mean()});
+    r.metrics.push_back({"pressure_noise_window", sim.gas_watch().window_pressure_noise()});
   }
   return r;
 }
