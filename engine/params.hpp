@@ -87,7 +87,16 @@ struct GasParams {
   double ramp = 0;
   double cell = 4.0e-3;      // m
   DragLaw drag = DragLaw::di_felice;                     // engine/coupling/drag_law.hpp
-  PorosityKernel porosity = PorosityKernel::paper_3x3;  // engine/coupling/porosity_kernel.hpp
+  // smooth, not eq. 19's paper_3x3 (issue 29, README "Accuracy against run
+  // time"): paper_3x3 moves a ninth of a particle's volume between cells
+  // within one gas step as its centre crosses a face, the incompressible
+  // gas answers with a pulse that sharpens as the step shortens, and the
+  // paper's 30 m/s / 0.16 horizontal case keeps 0.10, 0.30, 0.34 and 0.43
+  // of its solids in suspension at a CFL of 0.5, 0.25, 0.125 and 0.0625 (the
+  // last one gas step per DEM step): no limit in the gas step. With the
+  // smooth kernel the same case keeps 0.10 to 0.13 from a CFL of 0.5 to
+  // 0.0625 (studies/convergence-gas-step-*.yaml).
+  PorosityKernel porosity = PorosityKernel::smooth;     // engine/coupling/porosity_kernel.hpp
   DragExchange drag_exchange = DragExchange::cell;      // engine/coupling/porosity_kernel.hpp
   Porosity3d porosity_3d = Porosity3d::slab;            // engine/coupling/porosity_3d.hpp
   bool pressure_gradient_force = false;

@@ -2,7 +2,8 @@
 # 1123 kg/m3) in an upward stream of 12 m/s in a periodic vertical pipe,
 # 10 mm gas cells. It rises at the stream speed less its terminal slip,
 # where Di Felice's drag balances its weight: m g = beta(slip) slip, at the
-# porosity it makes in its own 3 x 3 block (eq. 19: eps = 1 - V_p / (9 dV)
+# porosity it makes in its own 3 x 3 block (eq. 19, gas.porosity: paper_3x3
+# pinned here: eps = 1 - V_p / (9 dV)
 # = 0.99544), solved by bisection in tests/drag_law_test.cpp: 7.65868
 # m/s. The run's `terminal_slip` is the slip averaged over its last
 # quarter (study/run/slip_probe.hpp). A steady balance: a step changes it
@@ -20,7 +21,7 @@ scene:
     init: list
     list:
       - [0.2, 0.02, 4.3, 0.0, 0.0]
-  gas: {velocity: 12.0, start: 0.0, cell: 0.01, pressure_gradient_force: false}
+  gas: {velocity: 12.0, start: 0.0, cell: 0.01, porosity: paper_3x3, pressure_gradient_force: false}
   time: {duration: 2.0, fluid_dt: 1.0e-4}
   output: {every: 0.01, frames: false, gas: false}
 sweep_mode: one_at_a_time

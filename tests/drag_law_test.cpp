@@ -169,6 +169,7 @@ TEST_P(TerminalSlip, SingleParticleReachesTheLawsTerminalSlip) {
   s.gas.cell = 0.01;
   s.gas.velocity = 12.0;
   s.gas.drag = law;
+  s.gas.porosity = PorosityKernel::paper_3x3;  // the lone particle's eps below is eq. 19's
   s.time.fluid_dt = 5e-4;
   s.time.dt = s.time.fluid_dt / std::ceil(s.time.fluid_dt / s.time.dt);
   const double m = particle_mass(s.particles);
@@ -288,7 +289,7 @@ TEST(DragLaw, SceneKeyChoosesTheLaw) {
   const Result r = dir.run("check " + shell_quote(scene));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(contains(r.out, "drag law: wen_yu\n")) << r.out;
-  EXPECT_TRUE(contains(r.out, "porosity kernel: paper_3x3\n")) << r.out;
+  EXPECT_TRUE(contains(r.out, "porosity kernel: smooth\n")) << r.out;
   // and the run says which models it was built with
   const std::string run = dir.write(
       "run.yaml", std::string(gas_scene_yaml) + "  drag: gidaspow\n  start: 0\ntime:\n  duration: 0.001\n"
@@ -301,7 +302,7 @@ TEST(DragLaw, SceneKeyChoosesTheLaw) {
   ASSERT_NE(models->get("drag"), nullptr);
   EXPECT_EQ(models->get("drag")->string, "gidaspow");
   ASSERT_NE(models->get("porosity"), nullptr);
-  EXPECT_EQ(models->get("porosity")->string, "paper_3x3");
+  EXPECT_EQ(models->get("porosity")->string, "smooth");
   EXPECT_TRUE(summary.get("stages")->has_string("drag"));
   EXPECT_TRUE(summary.get("stages")->has_string("porosity"));
 }

@@ -94,7 +94,10 @@ TEST_F(SceneFile, ImpactProbeMeasuresTheSlidingImpulse) {
 // One particle in an upward stream (the scene of
 // studies/convergence-terminal-slip.yaml): the slip probe's terminal_slip
 // is Di Felice's balance m g = beta(slip) slip at the particle's own
-// porosity, 7.65868 m/s (bisection, tests/drag_law_test.cpp). The particle
+// porosity under eq. 19's kernel (gas.porosity: paper_3x3, pinned: the
+// smooth kernel puts a quarter of the particle in its own cell, 0.98974
+// where eq. 19 gives 0.99544, and 1 % less slip), 7.65868 m/s (bisection,
+// tests/drag_law_test.cpp). The particle
 // starts near it; its wake in the gas it samples is 0.1 % at this gas
 // step, so 0.5 % holds; without drag, or with the slip's sign reversed, it
 // is off by the whole slip.
@@ -102,7 +105,7 @@ TEST_F(SceneFile, SlipProbeMeasuresTheTerminalSlip) {
   const SceneParams s = load(
       "pipe: {orientation: vertical, length: 0.4, diameter: 0.04, ends: periodic}\n"
       "particles:\n  init: list\n  list:\n    - [0.2, 0.02, 4.3, 0, 0]\n"
-      "gas: {velocity: 12.0, start: 0.0, cell: 0.01, pressure_gradient_force: false}\n"
+      "gas: {velocity: 12.0, start: 0.0, cell: 0.01, porosity: paper_3x3, pressure_gradient_force: false}\n"
       "time: {duration: 1.6, fluid_dt: 5.0e-4}\n"
       "output: {every: 0.01, frames: false, gas: false}\n");
   const auto m = run_metrics(s, (folder_ / "slip").string());

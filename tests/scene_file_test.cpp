@@ -86,7 +86,7 @@ TEST_F(SceneFile, GasBlockGivesGasDefaultsAndKeepsClosedUntilGas) {
   EXPECT_DOUBLE_EQ(s.gas.start, 0.5);
   EXPECT_DOUBLE_EQ(s.gas.cell, 4.0e-3);
   EXPECT_EQ(s.gas.drag, DragLaw::di_felice);
-  EXPECT_EQ(s.gas.porosity, PorosityKernel::paper_3x3);
+  EXPECT_EQ(s.gas.porosity, PorosityKernel::smooth);
   EXPECT_FALSE(s.gas.pressure_gradient_force);
   EXPECT_EQ(s.pipe.ends, Ends::closed_until_gas);
   EXPECT_TRUE(s.time.fluid_dt_auto);
