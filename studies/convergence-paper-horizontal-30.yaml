@@ -4,7 +4,10 @@
 # study had before fluid_dt: auto (a fixed gas step of 2.5e-5 s, 50 steps
 # per collision, the drift dashpot); two seeds each. Here the gas step decides how
 # much of the solids the flow holds in suspension: at a CFL of 0.5 a third
-# of what it holds at 0.25, which is why fluid_cfl's default is 0.25.
+# of what it holds at 0.25, which is why fluid_cfl's default was 0.25.
+# That is eq. 19's porosity kernel (pinned here, gas.porosity: paper_3x3),
+# whose answer has no limit in the gas step (issue 29; the default kernel
+# is now the smooth one): convergence-gas-step-*.yaml.
 #
 #   pneumap run studies/convergence-paper-horizontal-30.yaml -j 1
 #   pneumap report --db results/convergence-paper-horizontal-30.sqlite --out results/cv-horizontal-30
@@ -15,7 +18,7 @@ scene:
   pipe: {orientation: horizontal, length: 1.0, diameter: 0.04, ends: closed_until_gas}
   particles: {loading: 0.16, diameter: 2.8e-3, density: 1123, init: block, spacing: 1.2}
   contact: {stiffness: 5.0e3, damping: 0.35, friction: 0.3}
-  gas: {density: 1.205, viscosity: 1.8e-5, velocity: 30.0, start: 0.5, cell: 4.0e-3}
+  gas: {density: 1.205, viscosity: 1.8e-5, velocity: 30.0, start: 0.5, cell: 4.0e-3, porosity: paper_3x3}
   time: {duration: 2.0, steps_per_collision: 100, fluid_dt: auto, fluid_cfl: 0.125}
   output: {every: 0.01}
 sweep_mode: one_at_a_time

@@ -21,6 +21,12 @@ scene:
 sweep:
   gas.drag_exchange: [cell, kernel]
 seeds: [1, 2]
+# The pressure drop's window (summary.json gas.pressure_drop_window_mean,
+# gas.pressure_noise_window) opens 0.5 s after the gas start, when the bed
+# has risen: the means since gas.start carry the start's blow through the
+# settled bed. (The label of a vertical bed means nothing here.)
+classify:
+  from: 1.0
 reference:
   - {metric: pressure_drop_mean, value: 1166, source: "W/A + rho g L"}
   - {metric: pressure_noise_ratio, value: indicator, source: "noise / mean drop"}

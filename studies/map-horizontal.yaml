@@ -16,6 +16,10 @@
 # - gas.porosity paper_3x3, gas.porosity_3d slab: eq. 19's nine cells and
 #   the paper's depth of one diameter. The smooth kernel gains half a case
 #   (2.0 of 7 against 1.5) and holds the 30 m/s flow down.
+#   Since issue 29 the engine's default kernel is the smooth one, which this
+#   study takes: eq. 19's has no limit in the gas step (30 m/s / 0.16
+#   suspended 0.10 to 0.50 as the step shortens; README, Accuracy against
+#   run time). The map in docs/maps/ was drawn with paper_3x3 before that.
 # - particles.init block, gas.ramp 0: the paper's settling heap and step;
 #   poured or random heaps 1.0 of 7 against 1.5, ramps 1.5 and 2.0.
 # - classify.from 1.0: the label is of the window 0.5 to 1.5 s after the

@@ -21,92 +21,26 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
-#include <sstream>
-#include <string>
 #include <vector>
 
-#include "engine/gas/gas_solver.hpp"
+#include "gas_cavity.hpp"
 
 namespace pneumap::test {
 namespace {
 
-const char* const kGhiaFile = PNEUMAP_SOURCE_DIR "/docs/reference/ghia-1982-re100.csv";
-
-struct GhiaPoint {
-  bool u_line;   // u at x = 0.5 (coord is y), or v at y = 0.5 (coord is x)
-  double coord;
-  double velocity;
-};
-
-std::vector<GhiaPoint> read_ghia() {
-  std::vector<GhiaPoint> points;
-  std::ifstream in(kGhiaFile);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line.rfind("line,", 0) == 0) continue;
-    std::stringstream fields(line);
-    std::string name, coord, velocity;
-    std::getline(fields, name, ',');
-    std::getline(fields, coord, ',');
-    std::getline(fields, velocity, ',');
-    const double c = std::stod(coord);
-    if (c <= 0.0 || c >= 1.0) continue;  // the walls: no slip holds there by construction
-    points.push_back({name == "u_at_x0.5", c, std::stod(velocity)});
-  }
-  return points;
-}
-
 // Largest |velocity - Ghia| over the points, steady state on an n x n grid.
 double error_against_ghia(int n, const std::vector<GhiaPoint>& ghia) {
-  GasGrid g;
-  g.nx = g.ny = n;
-  g.h = 1.0 / n;
-  g.thickness = 1.0;
-  GasSettings s;
-  s.boundary = GasBoundary::lid_driven_cavity;
-  s.density = 1.0;
-  s.viscosity = 0.01;
-  s.lid_velocity = 1.0;
-  // A steady problem at large dt: strong velocity relaxation is safe, the
-  // pressure needs a light hand (Patankar's guidance, measured quickest).
-  s.relax_velocity = 0.9;
-  s.relax_pressure = 0.1;
-  s.tolerance = 1e-8;  // velocities settle to ~1e-6 U, far below the 0.02
-  s.max_iterations = 20000;
-  GasSolver gas(g, s);
-  gas.start_uniform();
-  // dt = 100 is 100 lid transits and the viscous time L^2 rho / mu: each
-  // step is nearly the steady solve; march until a step changes nothing.
-  std::vector<double> before;
-  for (int k = 0; k < 20; ++k) {
-    before = gas.u;
-    const GasStepReport r = gas.step(100.0);
-    EXPECT_TRUE(r.converged && r.finite) << n << " x " << n << ", step " << k;
-    double change = 0;
-    for (std::size_t f = 0; f < before.size(); ++f) change = std::max(change, std::abs(gas.u[f] - before[f]));
-    if (change < 1e-7) break;
-  }
-  double worst = 0;
-  for (const GhiaPoint& q : ghia) {
-    double ux, uy;
-    if (q.u_line) {
-      gas.velocity_at(0.5, q.coord, ux, uy);
-      worst = std::max(worst, std::abs(ux - q.velocity));
-    } else {
-      gas.velocity_at(q.coord, 0.5, ux, uy);
-      worst = std::max(worst, std::abs(uy - q.velocity));
-    }
-  }
+  GasSolver gas(cavity_grid(n), steady_cavity_settings());
+  march_to_steady(gas);
   // Closed box: nothing flows in or out, and the discrete continuity holds
   // to round-off in every cell.
   EXPECT_EQ(gas.inflow_rate(), 0.0);
   EXPECT_LT(gas.mass_imbalance(), 1e-12);
-  return worst;
+  return largest_ghia_error(gas, ghia);
 }
 
 class GasCavity : public ::testing::Test {

@@ -15,14 +15,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <numbers>
-#include <sstream>
-#include <string>
 #include <vector>
 
 #include "engine/gas/gas_solver.hpp"
 #include "engine/gas/limited_linear.hpp"
+#include "gas_cavity.hpp"
 
 namespace pneumap::test {
 namespace {
@@ -128,57 +126,14 @@ TEST(LimitedLinear, NoNewExtremaAcrossAStep) {
 
 // The cavity: largest |error| against Ghia over the centre lines, at
 // steady state, as gas_cavity_test.cpp measures it.
-const char* const kGhiaFile = PNEUMAP_SOURCE_DIR "/docs/reference/ghia-1982-re100.csv";
-
 double cavity_error(int n, GasConvection convection) {
-  std::ifstream in(kGhiaFile);
-  EXPECT_TRUE(in.good()) << kGhiaFile;
-  GasGrid g;
-  g.nx = g.ny = n;
-  g.h = 1.0 / n;
-  g.thickness = 1.0;
-  GasSettings s;
-  s.boundary = GasBoundary::lid_driven_cavity;
-  s.density = 1.0;
-  s.viscosity = 0.01;
-  s.lid_velocity = 1.0;
-  s.relax_velocity = 0.9;
-  s.relax_pressure = 0.1;
+  const std::vector<GhiaPoint> ghia = read_ghia();
+  EXPECT_EQ(ghia.size(), 30u) << kGhiaFile;
+  GasSettings s = steady_cavity_settings();
   s.convection = convection;
-  s.tolerance = 1e-8;
-  s.max_iterations = 20000;
-  GasSolver gas(g, s);
-  gas.start_uniform();
-  std::vector<double> before;
-  for (int k = 0; k < 20; ++k) {
-    before = gas.u;
-    const GasStepReport r = gas.step(100.0);
-    EXPECT_TRUE(r.converged && r.finite) << n << " x " << n << ", step " << k;
-    double change = 0;
-    for (std::size_t f = 0; f < before.size(); ++f) change = std::max(change, std::abs(gas.u[f] - before[f]));
-    if (change < 1e-7) break;
-  }
-  double worst = 0;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line.rfind("line,", 0) == 0) continue;
-    std::stringstream fields(line);
-    std::string name, coord, velocity;
-    std::getline(fields, name, ',');
-    std::getline(fields, coord, ',');
-    std::getline(fields, velocity, ',');
-    const double c = std::stod(coord), ghia = std::stod(velocity);
-    if (c <= 0.0 || c >= 1.0) continue;
-    double ux, uy;
-    if (name == "u_at_x0.5") {
-      gas.velocity_at(0.5, c, ux, uy);
-      worst = std::max(worst, std::abs(ux - ghia));
-    } else {
-      gas.velocity_at(c, 0.5, ux, uy);
-      worst = std::max(worst, std::abs(uy - ghia));
-    }
-  }
-  return worst;
+  GasSolver gas(cavity_grid(n), s);
+  march_to_steady(gas);
+  return largest_ghia_error(gas, ghia);
 }
 
 // Second order in the solver: on 32 x 32 the limited scheme is closer to
