@@ -343,6 +343,15 @@ void GasSolver::face_porosities() {
   }
 }
 
+// The time derivative's weights for a step of dt after one of last_dt_
+// (GasTimeScheme): BDF2's from the second step after the start, Euler's
+// (omega = 0) before that and for euler.
+GasSolver::TimeWeights GasSolver::time_weights(double dt) const {
+  const bool second_order = settings_.time_scheme == GasTimeScheme::bdf2 && steps_since_start_ > 0 && last_dt_ > 0;
+  const double omega = second_order ? dt / last_dt_ : 0.0;  // 0: Euler's weights
+  return {(1 + 2 * omega) / (1 + omega), -(1 + omega), omega * omega / (1 + omega)};
+}
+
 // The terms of eq. (17) that do not change during a step's iterations.
 //
 // mu lap(eps u), central: a neighbour's coefficient is mu eps_nb, aP's
@@ -366,16 +375,10 @@ void GasSolver::face_porosities() {
 // a_old = -c1 rho eps^n h^2/dt and a_older = -c2 rho eps^{n-1} h^2/dt in
 // aP, a_old u^n + a_older u^{n-1} in b (a_older < 0; their sum is
 // c0 rho eps h^2/dt at a steady eps, positive while eps^n / eps^{n-1}
-// exceeds omega^2 / (1 + omega)^2, 0.2 at the largest growth of a step).
+// exceeds omega^2 / (1 + omega)^2, 0.30 at the largest growth of a step, 1.2).
 //
 // rho eps g and -F (the drag of eq. 18, the average of the two cells
 // beside the face), with -K (u - u_sampled) implicit where given.
-GasSolver::TimeWeights GasSolver::time_weights(double dt) const {
-  const bool second_order = settings_.time_scheme == GasTimeScheme::bdf2 && steps_since_start_ > 0 && last_dt_ > 0;
-  const double omega = second_order ? dt / last_dt_ : 0.0;  // 0: Euler's weights
-  return {(1 + 2 * omega) / (1 + omega), -(1 + omega), omega * omega / (1 + omega)};
-}
-
 void GasSolver::prepare_momentum(double dt) {
   Work& w = *work_;
   const int nx = grid_.nx, ny = grid_.ny, su = nx + 1;
