@@ -186,31 +186,27 @@ void Coupling::feed_gas(const Particles& p, GasSolver& gas) const {
   // Each particle's share goes to its exchange cells (gas.drag_exchange).
   const double inv_volume = 1.0 / grid_.cell_volume();
   CellShares shares;
-  for (std::size_t k = 0; k < p.size(); ++k) {
+  const auto exchange = [&](std::size_t k, double fx, double fy, double beta) {
     exchange_cells(p, static_cast<long>(k), shares);
     const double per_weight = inv_volume / shares.total;
     for (int m = 0; m < shares.count; ++m) {
       const int c = shares.cell[m];
       const double w = shares.weight[m] * per_weight;
-      gas.drag_x[c] += p.gas_beta[k] * (p.gas_ux[k] - p.vx[k]) * w;
-      gas.drag_y[c] += p.gas_beta[k] * (p.gas_uy[k] - p.vy[k]) * w;
-      gas.drag_coefficient[c] += p.gas_beta[k] * w;
+      gas.drag_x[c] += fx * w;
+      gas.drag_y[c] += fy * w;
+      gas.drag_coefficient[c] += beta * w;
     }
-  }
+  };
+  for (std::size_t k = 0; k < p.size(); ++k)
+    exchange(k, p.gas_beta[k] * (p.gas_ux[k] - p.vx[k]), p.gas_beta[k] * (p.gas_uy[k] - p.vy[k]), p.gas_beta[k]);
   // The lift forces' reaction, explicit (the fluid torque's is left out:
-  // the gas carries no angular momentum of its own here).
+  // the gas carries no angular momentum of its own here), after all the
+  // drag: the same sums in the same order as before the exchange choice.
   if (params_.lift.magnus || params_.lift.saffman_mei)
     for (std::size_t k = 0; k < p.size(); ++k) {
       double fx, fy, torque;
       lift_of(p, static_cast<long>(k), fx, fy, torque);
-      exchange_cells(p, static_cast<long>(k), shares);
-      const double per_weight = inv_volume / shares.total;
-      for (int m = 0; m < shares.count; ++m) {
-        const int c = shares.cell[m];
-        const double w = shares.weight[m] * per_weight;
-        gas.drag_x[c] += fx * w;
-        gas.drag_y[c] += fy * w;
-      }
+      exchange(k, fx, fy, 0.0);
     }
   gas.porosity = porosity_;
 }

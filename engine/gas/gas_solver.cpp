@@ -22,8 +22,7 @@
 //      d. u += d (p'_W - p'_E), p += relax_pressure p';
 //      e. piso only: u += sum(a_nb u'_nb) / aP with the u' of d (the part
 //         of the velocity correction SIMPLE leaves out), then c and d
-//         again (Issa 1986's second corrector; piso_correctors > 2 repeats
-//         e with the whole change of the corrector before).
+//         again (Issa 1986's second corrector).
 //      An iteration whose iterate already meets both tolerances when its
 //      equations are assembled (b) ends there: its sweep and corrections
 //      would only confirm the iterate.
@@ -153,7 +152,6 @@ struct GasSolver::Work {
   PressureCorrection pressure;
   std::vector<double> u_prev, v_prev, p_prev;  // the step before last, for the warm start
   std::vector<double> du, dv;          // the last velocity correction d (p'_W - p'_E)
-  std::vector<double> nb_u, nb_v;      // a PISO corrector's neighbour increments, when another follows
   bool have_history = false;
   double last_cfl = 0;
   // The start's verdict (step 1): whether the extrapolation won the last
@@ -831,12 +829,8 @@ void GasSolver::correct() {
 // u'_P = (sum(a_nb u'_nb) + arm (p'_W - p'_E)) / aP. SIMPLE keeps only the
 // pressure term; this adds the rest, with the coefficients of the
 // momentum solve (a fixed face has none, and its u' is 0).
-void GasSolver::neighbour_correction(bool record) {
+void GasSolver::neighbour_correction() {
   Work& w = *work_;
-  if (record && w.nb_u.size() != u.size()) {
-    w.nb_u.assign(u.size(), 0.0);
-    w.nb_v.assign(v.size(), 0.0);
-  }
   const int nx = grid_.nx, ny = grid_.ny, su = nx + 1;
   const FivePointSystem& mu = w.mom_u;
   const double* du = w.du.data();
@@ -851,17 +845,11 @@ void GasSolver::neighbour_correction(bool record) {
     const double* dN = j + 1 < ny ? d + su : w.zero_row.data();  // no neighbour: its coefficient is 0
     const double* dS = j > 0 ? d - su : w.zero_row.data();
     double* ur = u.data() + row;
-    double* nb = record ? w.nb_u.data() + row : nullptr;
-    for (int i = 1; i < nx; ++i) {
-      const double inc = (aE[i] * d[i + 1] + aW[i] * d[i - 1] + aN[i] * dN[i] + aS[i] * dS[i]) / aP[i];
-      ur[i] += inc;
-      if (nb) nb[i] = inc;
-    }
+    for (int i = 1; i < nx; ++i)
+      ur[i] += (aE[i] * d[i + 1] + aW[i] * d[i - 1] + aN[i] * dN[i] + aS[i] * dS[i]) / aP[i];
     // The last face: the pipe outlet has no east neighbour; a cavity wall
     // has no coefficients at all.
-    const double inc = (aW[nx] * d[nx - 1] + aN[nx] * dN[nx] + aS[nx] * dS[nx]) / aP[nx];
-    ur[nx] += inc;
-    if (nb) nb[nx] = inc;
+    ur[nx] += (aW[nx] * d[nx - 1] + aN[nx] * dN[nx] + aS[nx] * dS[nx]) / aP[nx];
   }
   const FivePointSystem& mv = w.mom_v;
   const double* dv = w.dv.data();
@@ -871,9 +859,7 @@ void GasSolver::neighbour_correction(bool record) {
       const int f = row + i;
       const double east = i + 1 < nx ? mv.aE[f] * dv[f + 1] : 0.0;
       const double west = i > 0 ? mv.aW[f] * dv[f - 1] : 0.0;
-      const double inc = (east + west + mv.aN[f] * dv[f + nx] + mv.aS[f] * dv[f - nx]) / mv.aP[f];
-      v[f] += inc;
-      if (record) w.nb_v[f] = inc;
+      v[f] += (east + west + mv.aN[f] * dv[f + nx] + mv.aS[f] * dv[f - nx]) / mv.aP[f];
     }
   }
 }
@@ -989,17 +975,11 @@ GasStepReport GasSolver::step(double dt) {
     if (refactor_at(it)) refactor_pressure_correction(it == 0);
     mass_fluxes();
     const double rm = pressure_correction(dt);
-    if (settings_.algorithm == GasAlgorithm::piso)
-      for (int c = 1; c < settings_.piso_correctors; ++c) {
-        const bool another = c + 1 < settings_.piso_correctors;
-        neighbour_correction(another);
-        mass_fluxes();
-        pressure_correction(dt);
-        if (another) {  // the whole change of this corrector, for the next one's neighbour term
-          for (std::size_t f = 0; f < w.du.size(); ++f) w.du[f] += w.nb_u[f];
-          for (std::size_t f = 0; f < w.dv.size(); ++f) w.dv[f] += w.nb_v[f];
-        }
-      }
+    if (settings_.algorithm == GasAlgorithm::piso) {
+      neighbour_correction();
+      mass_fluxes();
+      pressure_correction(dt);
+    }
 
     report.iterations = it + 1;
     last_rm = rm;

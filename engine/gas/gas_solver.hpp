@@ -120,8 +120,6 @@ struct GasSettings {
   GasAlgorithm algorithm = GasAlgorithm::piso;
   GasTimeScheme time_scheme = GasTimeScheme::euler;
   GasConvection convection = GasConvection::upwind;
-  // piso: pressure correctors per outer iteration (2: Issa's pair).
-  int piso_correctors = 2;
   // Start each step (from the second) with a pressure correction of the
   // first iterate, before the first momentum solve (gas_solver.cpp, step
   // 1b). With particles the continuity source rho (eps - eps_old) h^2/dt
@@ -297,7 +295,7 @@ class GasSolver {
   void refactor_pressure_correction(bool may_keep);
   double continuity_source(double dt);
   void correct();
-  void neighbour_correction(bool record);
+  void neighbour_correction();
   double pressure_correction(double dt);
   void correct_from_source();
   double flux_scale() const;
