@@ -15,7 +15,9 @@
 //    with its coefficient for the semi-implicit term, as the coupling
 //    would supply them. The flow develops for 0.1 s (one transit) before
 //    timing; refreshing the bed between steps is not timed. Counters:
-//    SIMPLE iterations per step, time per iteration.
+//    SIMPLE iterations per step, time per iteration. Arguments: the inlet
+//    velocity (m/s) and gas.outer_correctors (0: each step iterated to the
+//    solver's tolerance, 1e-6; 1: one PISO pass, as DPMFoam).
 // 2. BM_GasLength: the same step at 10 m/s in pipes of 250 to 4000 cells
 //    (1 to 16 m): time per cell and outer iteration, the gas alone.
 // 3. BM_Pressure*: the pressure-correction equation of that pipe (its
@@ -95,6 +97,7 @@ void BM_GasStep(benchmark::State& state) {
   GasSettings s;
   s.inlet_velocity = static_cast<double>(state.range(0));
   s.gravity[1] = -9.81;
+  s.outer_correctors = static_cast<int>(state.range(1));
   GasSolver gas(pipe_grid(), s);
   gas.start_uniform();
   double t = 0;
@@ -124,7 +127,7 @@ void BM_GasStep(benchmark::State& state) {
   state.counters["factorisations_per_step"] = static_cast<double>(gas.factorisations() - factorised_before) / steps;
   state.counters["predicted_starts"] = static_cast<double>(gas.predicted_starts() - predicted_before) / steps;
 }
-BENCHMARK(BM_GasStep)->Arg(10)->Arg(30)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_GasStep)->Args({10, 0})->Args({30, 0})->Args({10, 1})->Args({30, 1})->Unit(benchmark::kMicrosecond);
 
 // The same step at 10 m/s in pipes of 250 to 4000 cells (1 to 16 m, the
 // bed repeating every metre): whether the gas's cost is linear in its

@@ -114,6 +114,10 @@ struct GasParams {
   // bench/README.md); 1e-3 moved the vertical plug share by 4 SE.
   double tolerance = 1e-4;
   int max_iterations = 500;
+  // gas.outer_correctors: 0 (auto) iterates each step to the tolerance;
+  // N >= 1 takes N outer iterations whatever the residuals
+  // (GasSettings::outer_correctors).
+  int outer_correctors = 0;
   // The pressure-velocity coupling of an outer iteration (gas_solver.hpp).
   GasAlgorithm algorithm = GasAlgorithm::piso;
   // The gas's time derivatives and its convective face values

@@ -101,6 +101,7 @@ Simulation::Simulation(const SceneParams& scene, const std::vector<ParticleInit>
     gs.gravity[1] = scene.gravity[1];
     gs.tolerance = scene.gas.tolerance;
     gs.max_iterations = scene.gas.max_iterations;
+    gs.outer_correctors = scene.gas.outer_correctors;
     gs.time_scheme = scene.gas.time_scheme;
     gs.convection = scene.gas.convection;
     gas_ = std::make_unique<GasSolver>(grid, gs);

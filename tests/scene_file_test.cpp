@@ -88,6 +88,9 @@ TEST_F(SceneFile, GasBlockGivesGasDefaultsAndKeepsClosedUntilGas) {
   EXPECT_EQ(s.gas.drag, DragLaw::di_felice);
   EXPECT_EQ(s.gas.porosity, PorosityKernel::smooth);
   EXPECT_FALSE(s.gas.pressure_gradient_force);
+  EXPECT_EQ(s.gas.outer_correctors, 0);  // auto: each step iterated to gas.tolerance
+  EXPECT_EQ(load(std::string(minimal) + "gas:\n  outer_correctors: auto\n").gas.outer_correctors, 0);
+  EXPECT_EQ(load(std::string(minimal) + "gas:\n  outer_correctors: 2\n").gas.outer_correctors, 2);
   EXPECT_EQ(s.pipe.ends, Ends::closed_until_gas);
   EXPECT_TRUE(s.time.fluid_dt_auto);
   // dt: auto fits a whole number of times into a fixed fluid_dt, and is no larger than recommended.
@@ -219,6 +222,9 @@ TEST_F(SceneFile, OutOfRangeValuesAreRefused) {
       {"particles:\n  count: 10\noutput:\n  every: 0\n", "output.every", 4},
       {"particles:\n  count: 10\ngas:\n  start: -1\n", "gas.start", 4},
       {"particles:\n  count: 10\ngas:\n  viscosity: 0\n", "gas.viscosity", 4},
+      {"particles:\n  count: 10\ngas:\n  outer_correctors: 0\n", "gas.outer_correctors", 4},
+      {"particles:\n  count: 10\ngas:\n  outer_correctors: 1.5\n", "gas.outer_correctors", 4},
+      {"particles:\n  count: 10\ngas:\n  outer_correctors: some\n", "gas.outer_correctors", 4},
       {"particles:\n  count: 10\n  density: .inf\n", "particles.density", 3},
       {"particles:\n  count: 10\n  density: .nan\n", "particles.density", 3},
       // A particle as wide as the pipe cannot move in it.

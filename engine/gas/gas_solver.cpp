@@ -386,110 +386,114 @@ void GasSolver::prepare_momentum(double dt) {
   const double rho = settings_.density, mu = settings_.viscosity;
   const bool pipe = settings_.boundary == GasBoundary::pipe;
   const double u_top = pipe ? 0.0 : settings_.lid_velocity;  // the wall y = width
+  const double* zero = w.zero_row.data();  // the missing neighbours of the first and last rows (nx + 1 zeros)
 
   FivePointSystem& fixed_u = w.still_u;
-  const double* eu = w.eps_u.data();
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < su; ++i) {
-      const int f = i + su * j;
-      if (i == 0 || (!pipe && i == nx)) {  // inlet u = U, or a cavity wall
-        fixed_u.aP[f] = 1;
-        fixed_u.aE[f] = fixed_u.aW[f] = fixed_u.aN[f] = fixed_u.aS[f] = 0;
-        fixed_u.b[f] = pipe ? inlet_velocity_now() : 0.0;
-        w.arm_u[f] = 0;
-        continue;
-      }
-      // At the pipe outlet (i = nx) the CV reaches into a ghost cell that
-      // mirrors the last one: zero-gradient u and v beyond x = length, no
-      // diffusive flux through it, and the fixed pressure h/2 away.
-      const bool outlet = i == nx;
-      const int cw = (i - 1) + nx * j;
-      const int ce = outlet ? cw : i + nx * j;
-      const double eP = eu[f];
-      double aE = 0, aW = mu * eu[f - 1], aN = 0, aS = 0;
-      double diffusion = mu * eP;
-      double b = 0;
-      if (!outlet) {
-        aE = mu * eu[f + 1];
-        diffusion += mu * eP;
-      }
-      if (j + 1 < ny) {
-        aN += mu * eu[f + su];
-        diffusion += mu * eP;
-      } else {
-        aS += mu * eu[f - su] / 3.0;
-        diffusion += 3.0 * mu * eP;
-        b += 8.0 / 3.0 * mu * eP * u_top;
-      }
-      if (j > 0) {
-        aS += mu * eu[f - su];
-        diffusion += mu * eP;
-      } else {
-        aN += mu * eu[f + su] / 3.0;
-        diffusion += 3.0 * mu * eP;
-      }
-      const double a_old = -tw.old * rho * w.eps_u_old[f] * vol / dt;  // d(rho eps u)/dt
-      const double a_older = older ? -tw.older * rho * w.eps_u_older[f] * vol / dt : 0.0;
-      const double K = 0.5 * (drag_coefficient[cw] + drag_coefficient[ce]) * vol;  // -K (u - u_sampled)
-      fixed_u.aP[f] = diffusion + a_old + a_older + K;
-      fixed_u.aE[f] = aE;
-      fixed_u.aW[f] = aW;
-      fixed_u.aN[f] = aN;
-      fixed_u.aS[f] = aS;
-      b += (a_old + K) * u_old_[f];
-      if (older) b += a_older * u_older_[f];
-      b += rho * eP * settings_.gravity[0] * vol;
-      b -= 0.5 * (drag_x[cw] + drag_x[ce]) * vol;
-      fixed_u.b[f] = b;
-      w.arm_u[f] = outlet ? 2.0 * eP * h : eP * h;
-    }
+  for (int j = 0; j < ny; ++j) {
+    const int row = su * j;
+    const bool north = j + 1 < ny, south = j > 0;  // else the wall y = width, y = 0
+    const double* eu = w.eps_u.data() + row;
+    const double* euN = north ? eu + su : zero;
+    const double* euS = south ? eu - su : zero;
+    const double *e_old = w.eps_u_old.data() + row, *e_older = w.eps_u_older.data() + row;
+    const double *u0 = u_old_.data() + row, *u00 = u_older_.data() + row;
+    const double *K_cells = drag_coefficient.data() + nx * j, *F_cells = drag_x.data() + nx * j;
+    double *aP = fixed_u.aP.data() + row, *aE = fixed_u.aE.data() + row, *aW = fixed_u.aW.data() + row;
+    double *aN = fixed_u.aN.data() + row, *aS = fixed_u.aS.data() + row, *b = fixed_u.b.data() + row;
+    double* arm = w.arm_u.data() + row;
+    // The CV of face i reaches from cell centre i - 1 (cw) to i (ce). At
+    // the pipe outlet (i = nx) it reaches into a ghost cell that mirrors
+    // the last one: zero-gradient u and v beyond x = length, no diffusive
+    // flux through it, and the fixed pressure h/2 away.
+    const auto face = [&](int i, bool outlet) __attribute__((always_inline)) {
+      const int cw = i - 1, ce = outlet ? cw : i;
+      const double eP = eu[i];
+      const double e_east = outlet ? 0.0 : 1.0;  // the east face's diffusion, none at the outlet
+      const double cE = e_east * (mu * (outlet ? 0.0 : eu[i + 1])), cW = mu * eu[i - 1];
+      // North and south: a neighbour's mu eps_nb, or at a wall the
+      // quadratic closure (the far face's third, thrice aP's share).
+      const double cN = (north ? mu * euN[i] : 0.0) + (south ? 0.0 : mu * euN[i] / 3.0);
+      const double cS = (north ? 0.0 : mu * euS[i] / 3.0) + (south ? mu * euS[i] : 0.0);
+      const double diffusion = mu * eP + e_east * (mu * eP) + (north ? 1.0 : 3.0) * mu * eP + (south ? 1.0 : 3.0) * mu * eP;
+      const double a_old = -tw.old * rho * e_old[i] * vol / dt;  // d(rho eps u)/dt
+      const double a_older = older ? -tw.older * rho * e_older[i] * vol / dt : 0.0;
+      const double K = 0.5 * (K_cells[cw] + K_cells[ce]) * vol;  // -K (u - u_sampled)
+      aP[i] = diffusion + a_old + a_older + K;
+      aE[i] = cE;
+      aW[i] = cW;
+      aN[i] = cN;
+      aS[i] = cS;
+      double bi = (north ? 0.0 : 8.0 / 3.0 * mu * eP * u_top) + (a_old + K) * u0[i];
+      if (older) bi += a_older * u00[i];
+      bi += rho * eP * settings_.gravity[0] * vol;
+      bi -= 0.5 * (F_cells[cw] + F_cells[ce]) * vol;
+      b[i] = bi;
+      arm[i] = outlet ? 2.0 * eP * h : eP * h;
+    };
+    const auto fixed = [&](int i, double value) {  // the inlet u = U, or a cavity wall
+      aP[i] = 1;
+      aE[i] = aW[i] = aN[i] = aS[i] = 0;
+      b[i] = value;
+      arm[i] = 0;
+    };
+    fixed(0, pipe ? inlet_velocity_now() : 0.0);
+#pragma omp simd
+    for (int i = 1; i < nx; ++i) face(i, false);
+    if (pipe)
+      face(nx, true);
+    else
+      fixed(nx, 0.0);
+  }
 
   FivePointSystem& fixed_v = w.still_v;
-  const double* ev = w.eps_v.data();
-  for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const int f = i + nx * j;
-      if (j == 0 || j == ny) {  // the walls y = 0, width
-        fixed_v.aP[f] = 1;
-        fixed_v.aE[f] = fixed_v.aW[f] = fixed_v.aN[f] = fixed_v.aS[f] = 0;
-        fixed_v.b[f] = 0;
-        w.arm_v[f] = 0;
-        continue;
+  for (int j = 0; j <= ny; ++j) {
+    const int row = nx * j;
+    double *aP = fixed_v.aP.data() + row, *aE = fixed_v.aE.data() + row, *aW = fixed_v.aW.data() + row;
+    double *aN = fixed_v.aN.data() + row, *aS = fixed_v.aS.data() + row, *b = fixed_v.b.data() + row;
+    double* arm = w.arm_v.data() + row;
+    if (j == 0 || j == ny) {  // the walls y = 0, width
+      for (int i = 0; i < nx; ++i) {
+        aP[i] = 1;
+        aE[i] = aW[i] = aN[i] = aS[i] = 0;
+        b[i] = 0;
+        arm[i] = 0;
       }
-      const int cs = i + nx * (j - 1), cn = i + nx * j;
-      const double eP = ev[f];
-      const bool west_end = i == 0, east_end = i + 1 == nx;
-      double aE = 0, aW = 0;
-      double diffusion = 2.0 * mu * eP;
-      const double aN = mu * ev[f + nx], aS = mu * ev[f - nx];
-      // The walls x = 0 (the pipe inlet too: v = 0 there) and x = length
-      // (cavity) with the quadratic closure; the pipe outlet carries none.
-      if (!east_end) {
-        aE += mu * ev[f + 1];
-        diffusion += mu * eP;
-      } else if (!pipe) {
-        aW += mu * ev[f - 1] / 3.0;
-        diffusion += 3.0 * mu * eP;
-      }
-      if (!west_end) {
-        aW += mu * ev[f - 1];
-        diffusion += mu * eP;
-      } else {
-        aE += mu * ev[f + 1] / 3.0;
-        diffusion += 3.0 * mu * eP;
-      }
-      const double a_old = -tw.old * rho * w.eps_v_old[f] * vol / dt;
-      const double a_older = older ? -tw.older * rho * w.eps_v_older[f] * vol / dt : 0.0;
-      const double K = 0.5 * (drag_coefficient[cs] + drag_coefficient[cn]) * vol;
-      fixed_v.aP[f] = diffusion + a_old + a_older + K;
-      fixed_v.aE[f] = aE;
-      fixed_v.aW[f] = aW;
-      fixed_v.aN[f] = aN;
-      fixed_v.aS[f] = aS;
-      fixed_v.b[f] = (a_old + K) * v_old_[f] + (older ? a_older * v_older_[f] : 0.0) +
-                     rho * eP * settings_.gravity[1] * vol - 0.5 * (drag_y[cs] + drag_y[cn]) * vol;
-      w.arm_v[f] = eP * h;
+      continue;
     }
+    const double* ev = w.eps_v.data() + row;
+    const double *e_old = w.eps_v_old.data() + row, *e_older = w.eps_v_older.data() + row;
+    const double *v0 = v_old_.data() + row, *v00 = v_older_.data() + row;
+    const double* Ks = drag_coefficient.data() + nx * (j - 1);  // the cells below the row's faces
+    const double* Kn = Ks + nx;                                 // and above
+    const double* Fs = drag_y.data() + nx * (j - 1);
+    const double* Fn = Fs + nx;
+    // The walls x = 0 (the pipe inlet too: v = 0 there) and x = length
+    // (cavity) with the quadratic closure; the pipe outlet carries none.
+    const auto face = [&](int i, bool west_end, bool east_end) __attribute__((always_inline)) {
+      const double eP = ev[i];
+      const double aN_ = mu * ev[i + nx], aS_ = mu * ev[i - nx];
+      const double vE = east_end ? 0.0 : ev[i + 1], vW = west_end ? 0.0 : ev[i - 1];
+      const double wall_east = east_end && !pipe ? 1.0 : 0.0;
+      const double cE = (east_end ? 0.0 : mu * vE) + (west_end ? mu * ev[i + 1] / 3.0 : 0.0);
+      const double cW = (east_end && !pipe ? mu * ev[i - 1] / 3.0 : 0.0) + (west_end ? 0.0 : mu * vW);
+      const double diffusion = 2.0 * mu * eP + (east_end ? wall_east * 3.0 : 1.0) * mu * eP + (west_end ? 3.0 : 1.0) * mu * eP;
+      const double a_old = -tw.old * rho * e_old[i] * vol / dt;
+      const double a_older = older ? -tw.older * rho * e_older[i] * vol / dt : 0.0;
+      const double K = 0.5 * (Ks[i] + Kn[i]) * vol;
+      aP[i] = diffusion + a_old + a_older + K;
+      aE[i] = cE;
+      aW[i] = cW;
+      aN[i] = aN_;
+      aS[i] = aS_;
+      b[i] = (a_old + K) * v0[i] + (older ? a_older * v00[i] : 0.0) + rho * eP * settings_.gravity[1] * vol -
+             0.5 * (Fs[i] + Fn[i]) * vol;
+      arm[i] = eP * h;
+    };
+    face(0, true, false);
+#pragma omp simd
+    for (int i = 1; i < nx - 1; ++i) face(i, false, false);
+    face(nx - 1, false, true);
+  }
 }
 
 void GasSolver::mass_fluxes() {
@@ -709,48 +713,57 @@ void GasSolver::refactor_pressure_correction(bool may_keep) {
   const int nx = grid_.nx, ny = grid_.ny, su = nx + 1;
   const double h = grid_.h, rh = settings_.density * h;
   const bool pipe = settings_.boundary == GasBoundary::pipe;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 1; i <= nx; ++i) {
-      const int f = i + su * j;
-      if (!pipe && i == nx) continue;
-      const double pressure_arm = i == nx ? 2.0 * h : h;  // outlet: p fixed h/2 away
-      w.d_u[f] = w.eps_u[f] * pressure_arm / w.mom_u.aP[f];
+  for (int j = 0; j < ny; ++j) {
+    const int row = su * j;
+    const double *eps_f = w.eps_u.data() + row, *aP = w.mom_u.aP.data() + row;
+    double* d = w.d_u.data() + row;
+#pragma omp simd
+    for (int i = 1; i < nx; ++i) d[i] = eps_f[i] * h / aP[i];
+    if (pipe) d[nx] = eps_f[nx] * (2.0 * h) / aP[nx];  // outlet: p fixed h/2 away
+  }
+  for (int j = 1; j < ny; ++j) {
+    const int row = nx * j;
+    const double *eps_f = w.eps_v.data() + row, *aP = w.mom_v.aP.data() + row;
+    double* d = w.d_v.data() + row;
+#pragma omp simd
+    for (int i = 0; i < nx; ++i) d[i] = eps_f[i] * h / aP[i];
+  }
+  // Each coupling of the matrix (0 where the cell has none) and the face
+  // whose d it holds: cell c = i + nx j's east one, that of u face
+  // (i + 1, j) (a_fixed at the pipe's outlet, p' = 0 beyond), and its
+  // north one, that of v face (i, j + 1). visit(held, d, eps_f) runs over
+  // each row's links in turn, in loops the compiler can vectorise.
+  const auto links = [&](auto&& visit) __attribute__((always_inline)) {
+    for (int j = 0; j < ny; ++j) {
+      const int row = nx * j, faces = su * j + 1;  // u face (i + 1, j) is faces + i
+      visit(pc.a_east.data() + row, w.d_u.data() + faces, w.eps_u.data() + faces, nx - 1);
+      if (pipe) visit(pc.a_fixed.data() + row + nx - 1, w.d_u.data() + faces + nx - 1, w.eps_u.data() + faces + nx - 1, 1);
+      if (j + 1 < ny) visit(pc.a_north.data() + row, w.d_v.data() + row + nx, w.eps_v.data() + row + nx, nx);
     }
-  for (int j = 1; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const int f = i + nx * j;
-      w.d_v[f] = w.eps_v[f] * h / w.mom_v.aP[f];
-    }
-  // Each coupling of the matrix (0 where the cell has none), with the face
-  // whose d it holds: the east one (a_fixed at the pipe's outlet, p' = 0
-  // beyond) and the north one.
-  struct Link {
-    double* held;
-    double* d;
-    double eps_f;
-  };
-  auto links = [&](int i, int j, auto&& visit) {
-    const int c = grid_.cell(i, j), fe = (i + 1) + su * j, fn = i + nx * (j + 1);
-    if (i + 1 < nx) visit(Link{&pc.a_east[c], &w.d_u[fe], w.eps_u[fe]});
-    else if (pipe) visit(Link{&pc.a_fixed[c], &w.d_u[fe], w.eps_u[fe]});
-    if (j + 1 < ny) visit(Link{&pc.a_north[c], &w.d_v[fn], w.eps_v[fn]});
   };
   bool keep = may_keep && w.factorised && pc.ok();
-  for (int j = 0; j < ny && keep; ++j)
-    for (int i = 0; i < nx; ++i)
-      links(i, j, [&](const Link& l) {
-        keep = keep && std::abs(rh * l.eps_f * *l.d - *l.held) <= kCouplingDrift * *l.held;
-      });
+  if (keep) {
+    double drifted = 0;  // how many couplings have drifted beyond kCouplingDrift
+    links([&](double* held, const double* d, const double* eps_f, int n) {
+#pragma omp simd reduction(+ : drifted)
+      for (int k = 0; k < n; ++k) drifted += std::abs(rh * eps_f[k] * d[k] - held[k]) <= kCouplingDrift * held[k] ? 0.0 : 1.0;
+    });
+    keep = drifted == 0;
+  }
   if (keep) {  // the d of the kept couplings at today's face porosities
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) links(i, j, [&](const Link& l) { *l.d = *l.held / (rh * l.eps_f); });
+    links([&](const double* held, double* d, const double* eps_f, int n) {
+#pragma omp simd
+      for (int k = 0; k < n; ++k) d[k] = held[k] / (rh * eps_f[k]);
+    });
     return;
   }
   std::fill(pc.a_east.begin(), pc.a_east.end(), 0.0);
   std::fill(pc.a_north.begin(), pc.a_north.end(), 0.0);
   std::fill(pc.a_fixed.begin(), pc.a_fixed.end(), 0.0);
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) links(i, j, [&](const Link& l) { *l.held = rh * l.eps_f * *l.d; });
+  links([&](double* held, const double* d, const double* eps_f, int n) {
+#pragma omp simd
+    for (int k = 0; k < n; ++k) held[k] = rh * eps_f[k] * d[k];
+  });
   pc.factorize();
   w.factorised = true;
   ++w.factorisations;
@@ -990,6 +1003,10 @@ GasStepReport GasSolver::step(double dt) {
       break;
     }
     if (report.mass_residual < settings_.tolerance && report.momentum_residual < settings_.tolerance) {
+      report.converged = true;
+      break;
+    }
+    if (it + 1 == settings_.outer_correctors) {  // the passes asked for, taken
       report.converged = true;
       break;
     }

@@ -117,6 +117,11 @@ struct GasSettings {
   // The solver's own default; a scene's is SceneParams' (1e-4, params.hpp).
   double tolerance = 1e-6;
   int max_iterations = 500;
+  // Outer iterations a step takes whatever its residuals: 0 iterates
+  // until the tolerance (above); N >= 1 takes N and stops, as OpenFOAM's
+  // PIMPLE with nOuterCorrectors N (1 with piso: Issa's non-iterative
+  // PISO, DPMFoam's default). See gas_solver.cpp, step 3.
+  int outer_correctors = 0;
   GasAlgorithm algorithm = GasAlgorithm::piso;
   GasTimeScheme time_scheme = GasTimeScheme::euler;
   GasConvection convection = GasConvection::upwind;

@@ -26,7 +26,7 @@ const KeyList wall_keys = {"model", "stiffness", "tangential_stiffness", "youngs
 const KeyList linear_only_keys = {"stiffness", "tangential_stiffness"};
 const KeyList hertz_only_keys = {"youngs_modulus", "poisson_ratio", "reference_speed"};
 const KeyList gas_keys = {"density", "viscosity", "velocity", "start", "ramp", "cell", "drag", "porosity", "porosity_3d", "lift", "fluid_torque",
-                          "pressure_gradient_force", "tolerance", "max_iterations", "algorithm", "time_scheme",
+                          "pressure_gradient_force", "tolerance", "max_iterations", "outer_correctors", "algorithm", "time_scheme",
                           "convection", "drag_exchange"};
 const KeyList time_keys = {"duration",   "dt",         "steps_per_collision", "run_above_critical_dt",
                             "fluid_dt",   "fluid_cfl",  "integrator",          "contact_onset",
@@ -187,6 +187,8 @@ void SceneReader::read_gas(const Section& gas, SceneParams& s) {
   read(gas, "pressure_gradient_force", g.pressure_gradient_force);
   read(gas, "tolerance", g.tolerance, Range::positive);
   read_count(gas, "max_iterations", g.max_iterations);
+  if (const YAML::Node* n = gas.find("outer_correctors"); n && !(n->IsScalar() && n->Scalar() == "auto"))
+    read_count(gas, "outer_correctors", g.outer_correctors);
   read_choice(gas, "algorithm", gas_algorithm_names, g.algorithm);
   read_choice(gas, "time_scheme", gas_time_scheme_names, g.time_scheme);
   read_choice(gas, "convection", gas_convection_names, g.convection);

@@ -88,6 +88,10 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
     j.field("gas_algorithm", std::string(name_of(gas_algorithm_names, s.gas.algorithm)));
     j.field("gas_time_scheme", std::string(name_of(gas_time_scheme_names, s.gas.time_scheme)));
     j.field("gas_convection", std::string(name_of(gas_convection_names, s.gas.convection)));
+    if (s.gas.outer_correctors > 0)
+      j.field("gas_outer_correctors", s.gas.outer_correctors);
+    else
+      j.field("gas_outer_correctors", std::string("auto"));
     j.begin_array("lift");
     if (s.gas.lift.magnus) j.value(std::string("magnus"));
     if (s.gas.lift.saffman_mei) j.value(std::string("saffman_mei"));
