@@ -8,9 +8,11 @@
 namespace pneumap {
 
 // Largest stable step of an explicit second-order scheme on a damped
-// oscillator x'' + 2 zeta omega x' + omega^2 x = 0: omega dt < 2 (sqrt(1 + zeta^2) - zeta).
+// oscillator x'' + 2 zeta omega x' + omega^2 x = 0: omega dt < 2 (sqrt(1 + zeta^2) - zeta),
+// written 2 / (sqrt(1 + zeta^2) + zeta) so that a large zeta does not
+// cancel it to 0 (nor zeta^2 overflow: hypot).
 static double oscillator_dt_limit(double omega, double zeta) {
-  return 2.0 / omega * (std::sqrt(1.0 + zeta * zeta) - zeta);
+  return 2.0 / (omega * (std::hypot(1.0, zeta) + zeta));
 }
 
 ContactTimes contact_times(const ContactModel& model, double speed, double inertia_per_mass_r2) {

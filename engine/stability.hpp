@@ -33,6 +33,10 @@ ContactTimes contact_times(const ContactModel& law, double impact_speed, double 
 // particles pass through one another.
 inline constexpr double unstable_overlap_ratio = 0.5;
 
+// The most steps a run may take: its step counter and its time, that count
+// times dt, are exact in a double up to 2^53.
+inline constexpr double most_steps = 9007199254740992.0;
+
 struct StabilityFigures {
   ContactTimes pair;
   ContactTimes wall;

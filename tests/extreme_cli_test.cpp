@@ -385,3 +385,94 @@ INSTANTIATE_TEST_SUITE_P(Extreme, Hertz, ::testing::Values(1e7, 1e10),
                          [](const auto& info) { return fmt::format("E1e{:.0f}", std::log10(info.param)); });
 
 }  // namespace
+
+// --- values whose time scales leave a double's range ------------------------
+//
+// The class: a collision time, a step limit or a step count that a finite
+// key value takes out of what the engine can step (a frequency
+// sqrt(k / m_eff) that overflows, a mass that underflows, a damping ratio
+// so large that the step limit is 0, more than 2^53 steps). Each is
+// refused before any work, with exit 2, at the key that takes it there
+// (or at time.duration for the step count, saying where dt came from), and
+// `check` says the same. Found 2026-12-22: contact.stiffness: 1e308 made
+// `check` exit 1 with a std::string message and `sim` exit 1; 1e300 was
+// accepted with a step count of -2^63 and ran without end; a gas cell of
+// 1e-7 m passed `check` and `sim` ended in std::bad_alloc (exit 1).
+
+struct OutOfRange {
+  const char* name;
+  std::string Scene::*block;
+  std::string lines;
+  std::string key;       // what the message names
+  std::string at;        // the start of the line it names
+  std::string words;     // what it says
+  bool replace = false;  // the lines replace the block's instead of adding to it
+};
+
+class TimeScale : public ::testing::TestWithParam<OutOfRange> {};
+
+TEST_P(TimeScale, IsRefusedAtItsKeyByCheckAndSim) {
+  const OutOfRange& c = GetParam();
+  Scene s;
+  s.*(c.block) = c.replace ? c.lines : s.*(c.block) + c.lines;
+  const std::string yaml = s.yaml();
+  TempDir dir;
+  const int line = line_starting(yaml, c.at);
+  const Outcome o = run_sim(dir, yaml);
+  expect_refused(dir, o, line, c.key, {c.words});
+  const Result check = dir.run("check " + shell_quote(o.scene_path));
+  EXPECT_EQ(check.code, 2) << check.err;
+  EXPECT_TRUE(names(check.err, o.scene_path, line, c.key)) << check.err;
+}
+
+const std::string kFinite = "must all be positive finite numbers";
+const std::string kCounted = "at most 2^53";
+
+INSTANTIATE_TEST_SUITE_P(
+    Extreme, TimeScale,
+    ::testing::Values(
+        // sqrt(1e308 / 6.5e-6) overflows: no frequency, no collision time.
+        OutOfRange{"StiffnessOverflows", &Scene::contact, "  stiffness: 1.0e308\n", "contact.stiffness",
+                   "  stiffness:", kFinite},
+        OutOfRange{"WallStiffnessOverflows", &Scene::wall, "  stiffness: 1.0e308\n", "wall.stiffness",
+                   "  stiffness:", kFinite},
+        // A finite collision time of 1e-152 s: 1e151 steps in 0.01 s.
+        OutOfRange{"StiffnessTakesMoreStepsThanCount", &Scene::contact, "  stiffness: 1.0e300\n", "time.duration",
+                   "  duration:", kCounted},
+        // Hertz at E = 1e300 Pa: the impact's integration has no number.
+        OutOfRange{"YoungsModulusOverflows", &Scene::contact,
+                   "  model: hertz\n  youngs_modulus: 1.0e300\n  damping: 0.3\n", "contact.youngs_modulus",
+                   "  youngs_modulus:", kFinite},
+        // d^3 underflows: a particle of no mass.
+        OutOfRange{"DiameterUnderflowsTheMass", &Scene::particles, "  diameter: 1.0e-300\n", "particles.diameter",
+                   "  diameter: 1.0e-300", "must be a positive finite number"},
+        // zeta of 1e300: the step limit 2 / (omega (hypot(1, zeta) + zeta)) is 1e-300 s.
+        OutOfRange{"DampingTakesMoreStepsThanCount", &Scene::contact, "  damping: 1.0e300\n", "time.duration", "  duration:",
+                   "auto: critical dt"},
+        // tc / 1e308 underflows to a dt of 0.
+        OutOfRange{"StepsPerCollisionUnderflowsDt", &Scene::time, "  steps_per_collision: 1.0e308\n",
+                   "time.duration", "  duration:", kCounted},
+        // 1e6 x 4e5 cells: beyond the solver's indices and any machine's memory.
+        OutOfRange{"GasGridOutgrowsTheMemory", &Scene::gas, "  velocity: 5\n  cell: 1.0e-7\n", "gas.cell",
+                   "  cell: 1.0e-7", "use a larger cell"},
+        OutOfRange{"DurationTakesMoreStepsThanCount", &Scene::time, "  dt: 1.0e-6\n  duration: 1.0e100\n",
+                   "time.duration", "  duration: 1.0e100", kCounted, true}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// At the edge of the count: 0.01 s at the stiffness whose dt: auto takes
+// just under 2^53 steps runs (check only: it would take years), and the
+// printed count is the one the limit is held against.
+TEST(Extreme, StepCountJustUnderTheLimitIsAccepted) {
+  TempDir dir;
+  Scene s;
+  // Table 1's 5e3 N/m gives dt 2.410e-6 s (tests above); dt scales as
+  // 1/sqrt(k), so 0.01 s is 2^53 steps at k = 5e3 (2^53 2.41e-6 / 0.01)^2.
+  const double k_edge = 5e3 * std::pow(9007199254740992.0 * 2.410e-6 / 0.01, 2);
+  s.contact = fmt::format("  stiffness: {:.6e}\n", 0.9 * k_edge);
+  const Result under = dir.run("check " + shell_quote(dir.write("under.yaml", s.yaml())));
+  EXPECT_EQ(under.code, 0) << under.err;
+  s.contact = fmt::format("  stiffness: {:.6e}\n", 1.1 * k_edge);
+  const Result over = dir.run("check " + shell_quote(dir.write("over.yaml", s.yaml())));
+  EXPECT_EQ(over.code, 2) << over.err;
+  EXPECT_TRUE(contains(over.err, "at most 2^53")) << over.err;
+}

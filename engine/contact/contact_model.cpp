@@ -32,6 +32,10 @@ NormalModel normal_model_of(const ContactModel& m) {
   return std::visit([](const auto& law) { return std::decay_t<decltype(law)>::model; }, m);
 }
 
+std::string_view stiffness_key_of(const ContactModel& m) {
+  return std::visit([](const auto& law) { return std::decay_t<decltype(law)>::stiffness_key; }, m);
+}
+
 double elastic_energy(const ContactModel& m, double delta, double xi) {
   return std::visit([&](const auto& law) { return law.elastic_energy(delta, xi); }, m);
 }

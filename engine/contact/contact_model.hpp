@@ -33,5 +33,7 @@ ContactModel wall_contact_model(const SceneParams& s);
 const SurfaceCoefficients& surface_of(const ContactModel& m);
 NormalModel normal_model_of(const ContactModel& m);
 double elastic_energy(const ContactModel& m, double delta, double xi);
+// The scene key that sets the law's normal stiffness (its block's).
+std::string_view stiffness_key_of(const ContactModel& m);
 
 }  // namespace pneumap

@@ -29,6 +29,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 
 #include "engine/contact/contact_state.hpp"
 #include "engine/contact/damping.hpp"
@@ -42,6 +43,7 @@ struct HertzMindlin {
   static constexpr NormalModel model = NormalModel::hertz;
   static constexpr int spring_onset_quarters = 6;                     // F ~ s^(3/2)
   static constexpr int dashpot_onset_quarters = LocalDamping ? 1 : 0;  // eta ~ s^(1/4) or constant
+  static constexpr std::string_view stiffness_key = "youngs_modulus";   // E, Pa
 
   double K = 0;          // N/m^(3/2)
   double kt0 = 0;        // N/m^(3/2)

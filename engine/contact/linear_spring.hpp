@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string_view>
 
 #include "engine/contact/contact_state.hpp"
 #include "engine/contact/damping.hpp"
@@ -25,6 +26,7 @@ struct LinearSpringDashpot {
   static constexpr NormalModel model = NormalModel::linear;
   static constexpr int spring_onset_quarters = 4;   // F ~ s^1
   static constexpr int dashpot_onset_quarters = 0;  // eta constant
+  static constexpr std::string_view stiffness_key = "stiffness";  // kappa_n, N/m
 
   double kn = 0, kt = 0;        // N/m
   double eta_n = 0, eta_t = 0;  // N s/m

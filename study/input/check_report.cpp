@@ -26,6 +26,8 @@ std::string contact_line(std::string_view which, const ContactLaw& law, const Co
                      num(t.damping_ratio), num(t.restitution));
 }
 
+}  // namespace
+
 // Why dt is what it is, for the "chosen dt" line.
 std::string dt_reason(const SceneParams& s, const StabilityFigures& f) {
   if (!s.time.dt_was_auto)
@@ -39,8 +41,6 @@ std::string dt_reason(const SceneParams& s, const StabilityFigures& f) {
     why += s.gas.enabled && !s.time.fluid_dt_auto ? ", shortened to divide fluid dt" : ", shortened to divide output.every";
   return why;
 }
-
-}  // namespace
 
 long long step_count(const SceneParams& s) {
   // The engine steps until it reaches the duration; a tiny tolerance keeps

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "engine/params.hpp"
+#include "engine/stability.hpp"
 
 namespace pneumap {
 
@@ -14,6 +15,9 @@ std::string check_report(const std::string& path, const SceneParams& s);
 
 // The number of DEM steps the engine takes to reach time.duration.
 long long step_count(const SceneParams& s);
+// Where the scene's dt comes from, in words ("auto: collision time / 50
+// (time.steps_per_collision)", "from the scene", ...).
+std::string dt_reason(const SceneParams& s, const StabilityFigures& f);
 
 // The first fluid step of a scene with gas: with fluid_dt auto, the whole
 // DEM steps the CFL target allows at the inlet velocity (later ones follow

@@ -46,7 +46,7 @@ SceneParams SceneReader::read(const YAML::Node& root) {
   resolve_count(particles, s);
   check_initial_placement(particles, s);
   resolve_reference_speed(s);
-  resolve_dt(time, dt, s);
+  resolve_dt(particles, contact, wall, time, dt, s);
 
   if (errors_.empty()) return s;
   // Cross-checks run after the plain reads; listing in file order reads

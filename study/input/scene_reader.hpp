@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/params.hpp"
+#include "engine/stability.hpp"
 #include "study/input/yaml_input.hpp"
 
 namespace pneumap {
@@ -55,7 +56,10 @@ class SceneReader : public YamlReader {
   void read_frames_file(const Section& particles, const YAML::Node& file, SceneParams& s);
   void resolve_count(const Section& particles, SceneParams& s);
   void check_initial_placement(const Section& particles, SceneParams& s);
-  void resolve_dt(const Section& time, std::optional<double> dt, SceneParams& s);
+  void resolve_dt(const Section& particles, const Section& contact, const Section& wall, const Section& time,
+                  std::optional<double> dt, SceneParams& s);
+  bool check_time_scales(const Section& particles, const Section& contact, const Section& wall,
+                         const StabilityFigures& f, const SceneParams& s);
 
   std::string base_dir_;
   // Where each particle of a list or file came from, for placement

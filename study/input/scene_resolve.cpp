@@ -5,10 +5,15 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <set>
 
+#include <unistd.h>
+
+#include "engine/gas/gas_solver.hpp"
 #include "engine/initial.hpp"
 #include "engine/stability.hpp"
+#include "study/input/check_report.hpp"
 #include "study/input/scene_reader.hpp"
 #include "study/output/frames_file.hpp"
 
@@ -40,6 +45,22 @@ void SceneReader::check_sizes(const Section& particles, const Section& gas, cons
             fmt::format("cell {} m gives {} cell(s) over {} {} m; the gas grid needs at least {} each way",
                         num(s.gas.cell), std::lround(cells), name, num(size), min_gas_cells));
   }
+  if (!clean({"gas.cell"})) return;
+  // The grid must fit the solver's int indices and this machine's memory.
+  GasGrid grid;
+  const double nx = std::round(s.pipe.length / s.gas.cell), ny = std::round(s.pipe.diameter / s.gas.cell);
+  const double faces = (nx + 1) * (ny + 1);
+  const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  if (faces < 2147483647.0) {
+    grid.nx = static_cast<int>(nx);
+    grid.ny = static_cast<int>(ny);
+  }
+  const double needed = faces < 2147483647.0 ? GasSolver::memory_bytes(grid) : std::numeric_limits<double>::infinity();
+  if (!(faces < 2147483647.0) || (memory > 0 && needed > memory))
+    error(gas.node_or_block("cell"), "gas.cell",
+          fmt::format("cell {} m gives {} x {} gas cells, which need about {} GB where this machine has {} GB "
+                      "(and at most 2^31 faces); use a larger cell",
+                      num(s.gas.cell), num(nx), num(ny), num(needed / 1e9), num(memory / 1e9)));
 }
 
 // particles.list or particles.file, whichever init names, into s.particles.list.
@@ -191,9 +212,56 @@ void SceneReader::check_initial_placement(const Section& particles, SceneParams&
   }
 }
 
-void SceneReader::resolve_dt(const Section& time, std::optional<double> dt, SceneParams& s) {
+// The figures every dt is measured against must be numbers. A particle
+// whose mass leaves a double's range, or a contact whose frequency
+// sqrt(stiffness / m_eff), damping ratio or step limit does, has no
+// collision time to step: refused at the key that takes it there.
+bool SceneReader::check_time_scales(const Section& particles, const Section& contact, const Section& wall,
+                                    const StabilityFigures& f, const SceneParams& s) {
+  const auto finite_positive = [](double x) { return x > 0 && std::isfinite(x); };
+  const double m = particle_mass(s.particles);
+  if (!finite_positive(m)) {
+    const double d = s.particles.diameter;
+    const bool size = !finite_positive(d * d * d);
+    error(particles.node_or_block(size ? "diameter" : "density"), size ? "particles.diameter" : "particles.density",
+          fmt::format("the particle mass rho pi d^3 / 6 = {} kg (d {} m, rho {} kg/m^3) is outside a double's range: "
+                      "it must be a positive finite number",
+                      num(m), num(d), num(s.particles.density)));
+    return false;
+  }
+  bool ok = true;
+  const auto law = [&](const char* block, const Section& sec, const ContactModel& model, const ContactTimes& t,
+                       const char* what) {
+    if (!ok) return;
+    const bool frequency = finite_positive(t.omega_0) && finite_positive(t.collision_time);
+    const bool damping = std::isfinite(t.damping_ratio);
+    if (frequency && damping && finite_positive(t.critical_dt)) return;
+    const std::string_view stiffness = stiffness_key_of(model);
+    const std::string_view name = !frequency ? stiffness : !damping ? "damping" : "tangential_stiffness";
+    // The wall's law takes the contact block's values unless it gives its own.
+    const Section& at = sec.find(name) || &sec == &contact ? sec : contact;
+    error(at.node_or_block(name), fmt::format("{}.{}", &at == &contact ? "contact" : block, name),
+          fmt::format("the {} law's frequency sqrt(stiffness / m_eff) = {} rad/s, damping ratio {}, collision time {} s "
+                      "and step limit {} s (particle mass {} kg) must all be positive finite numbers",
+                      what, num(t.omega_0), num(t.damping_ratio), num(t.collision_time), num(t.critical_dt), num(m)));
+    ok = false;
+  };
+  law("contact", contact, pair_contact_model(s), f.pair, "particle-particle");
+  law("wall", wall, wall_contact_model(s), f.wall, "particle-wall");
+  if (ok && !finite_positive(f.critical_dt)) {
+    error(contact.node_or_block("tangential_stiffness"), "contact.tangential_stiffness",
+          fmt::format("the step limit of a close-packed bed, {} s (set by the {}), must be a positive finite number",
+                      num(f.critical_dt), f.limiting_mode));
+    ok = false;
+  }
+  return ok;
+}
+
+void SceneReader::resolve_dt(const Section& particles, const Section& contact, const Section& wall,
+                             const Section& time, std::optional<double> dt, SceneParams& s) {
   if (!clean({"particles.diameter", "particles.density", "contact", "wall", "time.dt"})) return;
   const StabilityFigures f = stability_figures(s);
+  if (!check_time_scales(particles, contact, wall, f, s)) return;
   s.time.dt_was_auto = !dt.has_value();
   if (!dt) {
     // The largest dt <= the recommended one that fits a whole number of
@@ -216,6 +284,16 @@ void SceneReader::resolve_dt(const Section& time, std::optional<double> dt, Scen
                         num(*dt), num_limit(f.critical_dt), f.limiting_mode, num(f.limiting_collision_time)));
       return;
     }
+  }
+  // A run counts its steps, and its time is that count times dt: beyond
+  // 2^53 steps neither is exact (and no run of that many finishes).
+  const double steps = s.time.duration / s.time.dt;
+  if (clean({"time.duration", "output.every"}) && !(steps <= most_steps)) {
+    error(time.node_or_block("duration"), "time.duration",
+          fmt::format("duration {} s is {} steps of dt {} s ({}): a run can take at most 2^53 = {} steps; shorten "
+                      "time.duration or lengthen dt",
+                      num(s.time.duration), num(steps), num(s.time.dt), dt_reason(s, f), num(most_steps)));
+    return;
   }
   // Without gas, or with fluid_dt: auto, no fixed fluid_dt is held against dt.
   if (!s.gas.enabled || s.time.fluid_dt_auto || !clean({"time.fluid_dt"})) return;

@@ -52,7 +52,7 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 // Numbers in messages and reports: 4 significant digits, and scientific
 // notation below 1e-3 so that time steps read as 1.205e-04, not 0.0001205.
 std::string num(double x) {
-  if (x == 0 || std::abs(x) >= 1e-3) return fmt::format("{:.4g}", x);
+  if (x == 0 || std::abs(x) >= 1e-3 || !std::isfinite(x)) return fmt::format("{:.4g}", x);
   std::string t = fmt::format("{:.3e}", x);
   const std::size_t e = t.find('e');
   std::string mantissa = t.substr(0, e);
