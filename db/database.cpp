@@ -67,6 +67,12 @@ DROP TABLE runs;
 ALTER TABLE runs_v3 RENAME TO runs;
 CREATE INDEX runs_by_status ON runs(study_id, status);
 )sql",
+    // Version 4: what a run went past without stopping (summary.json's
+    // `warnings`: an overlap past a tenth of d), a sentence a row.
+    R"sql(
+CREATE TABLE warnings(run_id INTEGER REFERENCES runs(id) ON DELETE CASCADE, text TEXT);
+CREATE INDEX warnings_by_run ON warnings(run_id);
+)sql",
 };
 static_assert(sizeof(migrations) / sizeof(migrations[0]) == Database::schema_version_current);
 
@@ -164,7 +170,7 @@ bool recorded(const std::string& status) {
 // Removes what a run recorded (its metrics, labels, series and snapshot),
 // before it is recorded anew or run again.
 void clear_results(sqlite3* db, std::int64_t run_id) {
-  for (const char* table : {"metrics", "labels", "series", "snapshots"})
+  for (const char* table : {"metrics", "labels", "series", "snapshots", "warnings"})
     Statement(db, (std::string("DELETE FROM ") + table + " WHERE run_id = ?1").c_str()).bind(1, run_id).run();
 }
 
@@ -338,6 +344,11 @@ void Database::finish(std::int64_t run_id, const RunResult& r) {
   for (const auto& [name, value] : r.metrics) {
     sqlite3_reset(m.raw());
     m.bind(1, run_id).bind(2, name).bind(3, value).run();
+  }
+  Statement w(db_, "INSERT INTO warnings(run_id, text) VALUES(?1, ?2)");
+  for (const std::string& text : r.warnings) {
+    sqlite3_reset(w.raw());
+    w.bind(1, run_id).bind(2, text).run();
   }
   Statement l(db_, "INSERT INTO labels(run_id, classifier, regime, confidence, classifier_version) "
                    "VALUES(?1, ?2, ?3, ?4, ?5)");
@@ -514,6 +525,9 @@ MergeReport Database::merge_shard(const std::string& shard_path, const std::stri
     Statement(db_, "INSERT INTO snapshots(run_id, t, particle, x, y, vx, vy) SELECT ?1, t, particle, x, y, vx, vy "
                    "FROM shard.snapshots WHERE run_id = ?2 ORDER BY rowid")
         .bind(1, id).bind(2, shard_id).run();
+    Statement(db_, "INSERT INTO warnings(run_id, text) SELECT ?1, text FROM shard.warnings WHERE run_id = ?2 "
+                   "ORDER BY rowid")
+        .bind(1, id).bind(2, shard_id).run();
     // The case's expected labels travel with it.
     Statement(db_, "DELETE FROM expected WHERE study_id = ?1 AND case_key = ?2").bind(1, study_id).bind(2, key).run();
     Statement(db_, "INSERT INTO expected(study_id, case_key, regime, source) SELECT ?1, case_key, regime, source "
@@ -586,6 +600,12 @@ std::vector<StudyRun> Database::study_runs(std::int64_t study_id) {
     r.expected = s.text(13);
     r.expected_source = s.text(14);
     out.push_back(std::move(r));
+  }
+  Statement w(db_, "SELECT text FROM warnings WHERE run_id = ?1 ORDER BY rowid");
+  for (StudyRun& r : out) {
+    sqlite3_reset(w.raw());
+    w.bind(1, r.id);
+    while (w.step()) r.warnings.push_back(w.text(0));
   }
   return out;
 }

@@ -77,6 +77,7 @@ struct RunResult {
   double wall_seconds = 0;
   std::string engine_version;
   std::string message;  // why a run failed or went unstable
+  std::vector<std::string> warnings;  // what it went past without stopping (the warnings table)
   std::vector<std::pair<std::string, double>> metrics;
   std::vector<Label> labels;
   std::vector<SeriesPoint> series;
@@ -97,6 +98,7 @@ struct StudyRun {
   int particles = 0;
   std::string regime, expected;  // "" when none
   std::string expected_source;
+  std::vector<std::string> warnings;  // the run's warnings, in order
   double confidence = 0;
 };
 
@@ -124,7 +126,7 @@ class Database {
   Database(const Database&) = delete;
   Database& operator=(const Database&) = delete;
 
-  static constexpr int schema_version_current = 3;
+  static constexpr int schema_version_current = 4;
   // The first version with the runs' last frames (the snapshots table),
   // the oldest a report can be drawn from; 3 only adds the status stopped.
   static constexpr int schema_version_snapshots = 2;

@@ -151,6 +151,7 @@ void Simulation::checkpoint(StateArchive& a) {
   }
   a.io(ran_);
   a.io(watch_.max_overlap_ratio), a.io(watch_.sliding_contact_steps), a.io(watch_.wall_impulse[0]);
+  a.io(watch_.max_pair_overlap_ratio), a.io(watch_.max_wall_overlap_ratio);
   a.io(watch_.wall_impulse[1]), a.io(watch_.unstable), a.io(watch_.reason), a.io(watch_.unstable_time);
   a.io(fluid_substeps_), a.io(gas_speed_), a.io(gas_speed_before_), a.io(steps_since_fluid_);
   GasWatch& g = gas_watch_;
@@ -234,7 +235,11 @@ void Simulation::step() {
   ContactWatch cw;
   contact_.step = steps_;
   pair_kernel_(p_, neighbours_, contact_, cw);
+  const double pair_overlap = cw.max_overlap;
+  cw.max_overlap = 0;
   wall_kernel_(p_, neighbours_, contact_, cw);
+  const double wall_overlap = cw.max_overlap;
+  cw.max_overlap = std::max(pair_overlap, wall_overlap);
   if (plan_.rolling) apply_rolling_friction(p_, inertia_, dt_);
   integrator_(p_, integ_, steps_ == 0);
   if (plan_.periodic) wrap_periodic();
@@ -242,6 +247,9 @@ void Simulation::step() {
 
   const double ratio = cw.max_overlap / scene_.particles.diameter;
   watch_.max_overlap_ratio = std::max(watch_.max_overlap_ratio, ratio);
+  const double d = scene_.particles.diameter;
+  watch_.max_pair_overlap_ratio = std::max(watch_.max_pair_overlap_ratio, pair_overlap / d);
+  watch_.max_wall_overlap_ratio = std::max(watch_.max_wall_overlap_ratio, wall_overlap / d);
   watch_.sliding_contact_steps += cw.sliding_contacts;
   watch_.wall_impulse[0] += cw.wall_fx * dt_;
   watch_.wall_impulse[1] += cw.wall_fy * dt_;

@@ -91,6 +91,7 @@ inline constexpr double max_fluid_growth = 1.2;
 
 struct StabilityWatch {
   double max_overlap_ratio = 0;  // largest overlap / d seen so far
+  double max_pair_overlap_ratio = 0, max_wall_overlap_ratio = 0;  // of which between particles, at a wall
   long sliding_contact_steps = 0;  // contact-steps at the Coulomb limit so far
   double wall_impulse[2] = {0, 0};  // N s, of the walls on the particles so far
   bool unstable = false;

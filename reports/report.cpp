@@ -36,6 +36,14 @@ std::string html(const std::string& s) {
   return out;
 }
 
+// A run's warnings (the warnings table), each on a line of its own under
+// its status.
+std::string warnings_html(const StudyRun& r) {
+  std::string out;
+  for (const std::string& w : r.warnings) out += "<br><small class=\"warning\">warning: " + html(w) + "</small>";
+  return out;
+}
+
 // A figure's links: the SVG shown, the PNG, script and data beside it.
 std::string figure_html(const std::string& study_dir, const Figure& f, bool thumbnail) {
   const std::string base = study_dir + "/" + (f.folder.empty() ? "" : f.folder + "/") + f.stem;
@@ -231,7 +239,8 @@ ReportSummary write_report(const ReportOptions& opt) {
           has_expected ? fmt::format("{}<br><small>{}</small>", html(r.expected), html(r.expected_source)) : "-",
           compared ? (agrees ? "yes" : "no") : "-",
           still_to_run(r) ? "-" : fmt::format("{:.1f}", r.wall_seconds),
-          html(r.status + (r.message.empty() ? "" : ": " + r.message)), html(r.output_dir.empty() ? "-" : r.output_dir),
+          html(r.status + (r.message.empty() ? "" : ": " + r.message)) + warnings_html(r),
+          html(r.output_dir.empty() ? "-" : r.output_dir),
           series == series_of.end() ? "-" : fmt::format("<a href=\"{}.svg\">plot</a>", html(series->second)));
     }
     body += "</table></div>\n";

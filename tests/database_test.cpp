@@ -175,6 +175,7 @@ TEST_F(DatabaseTest, MigratesAVersionTwoDatabaseToAllowStoppedRuns) {
     ASSERT_EQ(sqlite3_open(path_.c_str(), &raw), SQLITE_OK);
     const char* v2 = R"sql(
 PRAGMA foreign_keys = OFF;
+DROP TABLE warnings;
 DROP TABLE runs;
 CREATE TABLE runs(id INTEGER PRIMARY KEY, study_id INTEGER REFERENCES studies(id),
      case_key TEXT, orientation TEXT, gas_velocity REAL, loading REAL, particles INTEGER, dt REAL, seed INTEGER,
@@ -192,7 +193,7 @@ PRAGMA user_version = 2;
     sqlite3_close(raw);
   }
   Database db(path_, Database::Mode::read_write);
-  EXPECT_EQ(db.schema_version(), 3);
+  EXPECT_EQ(db.schema_version(), Database::schema_version_current);  // through 3 (stopped) and on
   EXPECT_EQ(*db.query("SELECT case_key || ' ' || status || ' ' || wall_seconds FROM runs").rows.at(0).at(0),
             "seed=1 done 12.5");
   EXPECT_EQ(*db.query("SELECT regime FROM labels WHERE run_id = 7").rows.at(0).at(0), "slug");
@@ -237,6 +238,38 @@ TEST_F(DatabaseTest, MergeRefusesAShardOfAnotherSchemaVersion) {
     EXPECT_NE(std::string(e.what()).find("schema version 2"), std::string::npos) << e.what();
   }
   EXPECT_EQ(*db.query("SELECT COUNT(*) FROM studies").rows.at(0).at(0), "0");
+}
+
+// A run's warnings are stored in order, read back with the run, cleared
+// when it is recorded anew, and carried by a merged shard.
+TEST_F(DatabaseTest, WarningsGoWithTheirRunIntoReportsAndMerges) {
+  const std::string shard = (dir_ / "shard.sqlite").string();
+  {
+    Database s(shard, Database::Mode::read_write);
+    const auto study = s.ensure_study("sweep", "spec");
+    s.add_pending_runs(study, rows(1));
+    const auto run = s.claim_next(study);
+    ASSERT_TRUE(run);
+    RunResult r;
+    r.status = "done";
+    r.warnings = {"the largest overlap at a wall was 0.12 d", "the largest overlap between particles was 0.11 d"};
+    s.finish(run->id, r);
+    const std::vector<StudyRun> runs = s.study_runs(study);
+    ASSERT_EQ(runs.size(), 1u);
+    EXPECT_EQ(runs[0].warnings, r.warnings);
+  }
+  Database db(path_, Database::Mode::read_write);
+  db.merge_shard(shard, "");
+  const auto study = db.study_id("sweep");
+  ASSERT_TRUE(study);
+  std::vector<StudyRun> runs = db.study_runs(*study);
+  ASSERT_EQ(runs.size(), 1u);
+  ASSERT_EQ(runs[0].warnings.size(), 2u);
+  EXPECT_EQ(runs[0].warnings[1], "the largest overlap between particles was 0.11 d");
+  RunResult again;  // recorded anew without warnings: the old ones go
+  again.status = "done";
+  db.finish(runs[0].id, again);
+  EXPECT_TRUE(db.study_runs(*study)[0].warnings.empty());
 }
 
 }  // namespace

@@ -36,4 +36,16 @@ double elastic_energy(const ContactModel& m, double delta, double xi);
 // The scene key that sets the law's normal stiffness (its block's).
 std::string_view stiffness_key_of(const ContactModel& m);
 
+// What explains an overlap of `peak` (m): the approach speed whose impact
+// (damped, as the law is) reaches it, and the value of the law's stiffness
+// key (`law`: the block it was resolved from) that would hold that impact
+// to `held` at the same damping ratio.
+struct OverlapExplained {
+  double speed;             // m/s
+  double stiffness;         // the key's value now
+  double stiffness_to_hold; // the value that would hold it to `held`
+  std::string_view key, unit;
+};
+OverlapExplained explain_overlap(const ContactModel& m, const ContactLaw& law, double peak, double held);
+
 }  // namespace pneumap

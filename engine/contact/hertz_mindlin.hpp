@@ -83,7 +83,7 @@ struct HertzMindlin {
     } else {
       c.cn = c.ct = law.damping;  // damping_is: coefficient
     }
-    c.surface = {law.friction, law.cohesion, law.rolling_friction, p.m_eff};
+    c.surface = {law.friction, law.cohesion, law.rolling_friction, p.m_eff, p.m_t};
     return c;
   }
 
@@ -103,6 +103,26 @@ struct HertzMindlin {
     return 0.4 * K * delta * delta * std::sqrt(delta) + 0.5 * kt0 * std::sqrt(delta) * xi * xi;
   }
   double peak_overlap(double speed) const { return std::pow(1.25 * surface.m_eff * speed * speed / K, 0.4); }
+  // The approach speed whose (damped) impact reaches this overlap: the
+  // undamped inverse, corrected by the damped impact's share of the
+  // undamped peak (integrate_impact; a constant share at a given damping
+  // ratio, so the corrections settle at once).
+  double speed_for_peak(double peak) const {
+    const auto undamped_speed = [&](double x) { return std::sqrt(K * x * x * std::sqrt(x) / (1.25 * surface.m_eff)); };
+    double v = undamped_speed(peak);
+    for (int k = 0; k < 3 && v > 0 && std::isfinite(v); ++k) {
+      const double share = impact(v).peak_overlap / peak_overlap(v);
+      if (!(share > 0)) break;
+      v = undamped_speed(peak / share);
+    }
+    return v;
+  }
+  // K (so E*, so both Young's moduli) would have to grow by this for an
+  // impact that reached `peak` to go no deeper than `held`: the peak goes
+  // as K^(-2/5).
+  double stiffening_to_hold(double peak, double held) const { return std::pow(peak / held, 2.5); }
+  static double stiffness_of(const ContactLaw& law) { return law.youngs_modulus; }
+  static constexpr std::string_view stiffness_unit = "Pa";
   // The undamped duration 2.87 (m*^2 / (R* E*^2 v))^(1/5).
   double undamped_duration(double speed) const {
     const double m = surface.m_eff;

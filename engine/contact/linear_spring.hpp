@@ -50,7 +50,7 @@ struct LinearSpringDashpot {
     };
     c.eta_n = eta(c.kn);
     c.eta_t = eta(c.kt);
-    c.surface = {law.friction, law.cohesion, law.rolling_friction, p.m_eff};
+    c.surface = {law.friction, law.cohesion, law.rolling_friction, p.m_eff, p.m_t};
     return c;
   }
 
@@ -59,6 +59,26 @@ struct LinearSpringDashpot {
   double elastic_energy(double delta, double xi) const { return 0.5 * kn * delta * delta + 0.5 * kt * xi * xi; }
   // The deepest overlap of an undamped impact at this approach speed.
   double peak_overlap(double speed) const { return speed * std::sqrt(surface.m_eff / kn); }
+  // The deepest overlap of the damped impact, per unit of approach speed,
+  // and the speed whose impact reaches a given overlap. The overlap x = v/omega_d e^(-zeta omega_0 t) sin(omega_d t) peaks where
+  // tan(omega_d t) = sqrt(1 - zeta^2) / zeta, at v/omega_0 times
+  // exp(-zeta / sqrt(1 - zeta^2) atan(sqrt(1 - zeta^2) / zeta)) (0.636 at
+  // zeta 0.35); overdamped, atanh for atan (1/e at zeta 1).
+  double damped_peak_per_speed() const {
+    const double zeta = eta_n / (2.0 * std::sqrt(surface.m_eff * kn));
+    const double q = std::sqrt(std::abs(1.0 - zeta * zeta));
+    const double damped = zeta < 1.0   ? std::exp(-zeta / q * std::atan2(q, zeta))
+                          : zeta > 1.0 ? std::exp(-zeta / q * std::atanh(q / zeta))
+                                       : std::exp(-1.0);
+    return damped * std::sqrt(surface.m_eff / kn);
+  }
+  double speed_for_peak(double peak) const { return peak / damped_peak_per_speed(); }
+  // By what factor kappa_n would have to grow for an impact that reached
+  // `peak` to go no deeper than `held`: the peak goes as 1/sqrt(kappa_n)
+  // at a given damping ratio.
+  double stiffening_to_hold(double peak, double held) const { return (peak / held) * (peak / held); }
+  static double stiffness_of(const ContactLaw& law) { return law.stiffness; }
+  static constexpr std::string_view stiffness_unit = "N/m";
 
   ImpactFigures impact(double speed) const {
     const double omega_0 = std::sqrt(kn / surface.m_eff);
@@ -67,7 +87,7 @@ struct LinearSpringDashpot {
     f.restitution = linear_restitution(zeta);
     f.duration = zeta < 1.0 ? std::numbers::pi / (omega_0 * std::sqrt(1.0 - zeta * zeta))
                             : std::numbers::pi / omega_0;  // overdamped: no rebound
-    f.peak_overlap = peak_overlap(speed);
+    f.peak_overlap = speed * damped_peak_per_speed();
     return f;
   }
 };

@@ -78,6 +78,7 @@ int run_sim(const SimArgs& a) {
   so.classify_from = a.classify_from;
   so.threads = a.threads;
   const SimResult r = run_scene(s, particles, so);
+  for (const std::string& w : r.warnings) std::fprintf(stderr, "warning: %s: %s\n", a.scene.c_str(), w.c_str());
   if (r.unstable) {
     std::fprintf(stderr, "unstable: %s: %s (status written to %s/summary.json)\n", a.scene.c_str(), r.reason.c_str(),
                  a.out.c_str());

@@ -9,6 +9,7 @@
 #include "engine/names.hpp"
 #include "engine/simulation.hpp"
 #include "engine/stability.hpp"
+#include "study/input/overlap_warning.hpp"
 #include "study/input/yaml_input.hpp"
 
 namespace pneumap {
@@ -76,6 +77,15 @@ std::string check_report(const std::string& path, const SceneParams& s) {
   line("chosen dt", fmt::format("{} s ({})", num(s.time.dt), dt_reason(s, f)));
   line("dt / collision time", num(f.dt_over_collision_time));
   line("steps", fmt::format("{}", step_count(s)));
+  // How deep the fastest impact the scene expects goes (overlap_warning.hpp).
+  const double pair_overlap = expected_overlap_ratio(s, ContactSide::pair);
+  const double wall_overlap = expected_overlap_ratio(s, ContactSide::wall);
+  line("deepest overlap expected",
+       fmt::format("{} d between particles, {} d at a wall (a head-on impact at {} m/s and {} m/s, "
+                   "contact.reference_speed and wall.reference_speed)",
+                   num(pair_overlap), num(wall_overlap), num(s.contact.reference_speed), num(s.wall.reference_speed)));
+  for (const auto& [side, ratio] : {std::pair{ContactSide::pair, pair_overlap}, std::pair{ContactSide::wall, wall_overlap}})
+    if (const std::optional<std::string> w = overlap_warning(s, side, ratio, true)) line("warning", *w);
   if (s.gas.enabled) {
     const GasGrid grid = gas_grid_of(s);
     line("gas", fmt::format("{} m/s from t = {} s, {} x {} cells of {} m", num(s.gas.velocity), num(s.gas.start),

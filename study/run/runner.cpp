@@ -245,7 +245,10 @@ RunSummary run_study(const Study& study, const RunOptions& opt) {
           ++summary.restarted;
         }
         result.wall_seconds = r.wall_seconds;
-        if (!r.stopped) result.metrics = r.metrics;  // a stopped run's figures are of a part of it
+        if (!r.stopped) {  // a stopped run's figures are of a part of it
+          result.metrics = r.metrics;
+          result.warnings = r.warnings;
+        }
         result.output_dir = (fs::path(study.name) / folder_of(c.key)).string();
         // An unstable run keeps its diagnostics (metrics, the reason, its
         // folder) but no series or snapshot: nothing that reads as a result.

@@ -14,6 +14,7 @@
 #include "engine/names.hpp"
 #include "engine/simulation.hpp"
 #include "engine/stability.hpp"
+#include "study/input/overlap_warning.hpp"
 #include "study/output/frame_writers.hpp"
 #include "study/output/json_writer.hpp"
 #include "pneumap/version.hpp"
@@ -38,10 +39,19 @@ bool conservative(const SceneParams& s) {
 
 using Figures = std::vector<std::pair<std::string, double>>;
 
+// What the run went past without stopping.
+std::vector<std::string> run_warnings(const SceneParams& s, const Simulation& sim) {
+  std::vector<std::string> w;
+  for (const auto& [side, ratio] : {std::pair{ContactSide::pair, sim.watch().max_pair_overlap_ratio},
+                                    std::pair{ContactSide::wall, sim.watch().max_wall_overlap_ratio}})
+    if (std::optional<std::string> o = overlap_warning(s, side, ratio)) w.push_back(std::move(*o));
+  return w;
+}
+
 void write_summary(const std::string& path, const SceneParams& s, const Simulation& sim, const StabilityFigures& fig,
                    double wall_seconds, double energy_drift, const char* status, double restarted_from,
                    const std::optional<Classification>& c,
-                   const std::pair<std::string, Figures>& probe) {
+                   const std::pair<std::string, Figures>& probe, const std::vector<std::string>& warnings) {
   const double particle_steps = static_cast<double>(sim.size()) * static_cast<double>(sim.steps());
   JsonWriter j;
   j.begin_object();
@@ -59,6 +69,9 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
     j.field("reason", sim.watch().reason);
     j.field("unstable_time", sim.watch().unstable_time);
   }
+  j.begin_array("warnings");
+  for (const std::string& w : warnings) j.value(w);
+  j.end_array();
   j.field("particles", static_cast<long>(sim.size()));
   j.field("loading", loading_of_count(s, static_cast<int>(sim.size())));
   j.field("dt", sim.dt());
@@ -397,8 +410,9 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
   if (!sim.watch().unstable && impact_probe) probe = {"impact", impact_probe->metrics()};
   if (!sim.watch().unstable && slip_probe) probe = {"slip", slip_probe->metrics()};
   const char* status = r.unstable ? "unstable" : r.stopped ? "stopped" : cancelled ? "cancelled" : "ok";
+  r.warnings = run_warnings(s, sim);
   write_summary((out / "summary.json").string(), s, sim, fig, wall, drift, status, restarted_from, r.classification,
-                probe);
+                probe, r.warnings);
   const double particle_steps = static_cast<double>(sim.size()) * static_cast<double>(sim.steps());
   r.metrics = {{"wall_seconds", wall},
                {"steps", static_cast<double>(sim.steps())},

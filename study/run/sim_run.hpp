@@ -51,6 +51,9 @@ struct SimResult {
   double restarted_from = -1;    // s: the checkpoint it went on from (-1: it started at t = 0)
   double stopped_at = 0;         // s, of a cancelled or stopped run
   std::string reason;
+  // Sentences about what the run went past without stopping (summary.json
+  // `warnings`: overlaps past a tenth of d, study/input/overlap_warning.hpp).
+  std::vector<std::string> warnings;
   double wall_seconds = 0;  // summed over the run's parts when it was restarted
   long steps = 0;
   // The summary's figures, name -> value (the study runner's metrics).
