@@ -50,7 +50,7 @@ struct LinearSpringDashpot {
     };
     c.eta_n = eta(c.kn);
     c.eta_t = eta(c.kt);
-    c.surface = {law.friction, law.cohesion, law.rolling_friction, p.m_eff, p.m_t};
+    c.surface = {law.friction, law.cohesion, law.rolling_friction, p.m_eff};
     return c;
   }
 
