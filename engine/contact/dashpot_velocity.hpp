@@ -37,13 +37,36 @@ namespace pneumap {
 struct CentralDashpot {
   double base_velocity = 0;   // m/s, v_c
   double half_dt_over_m = 0;  // s/kg
+  // 1 / (1 + eta dt / (2 m_eff)) where it is the same for every contact (a
+  // law of constant eta, over a full step), so that the kernel need not
+  // divide; 0: contact_force divides.
+  double steady_inverse = 0;
+};
+
+// What every contact of a kernel call shares.
+struct CentralConstants {
+  double half_dt = 0;         // s
+  double inv_m = 0;           // 1/kg, 1 / m_eff
+  double half_dt_over_m = 0;  // s/kg
+  double steady_inverse = 0;  // 1 / (1 + eta_n dt / (2 m_eff)) of a constant-eta law; 0 for others
+  template <class Law>
+  static CentralConstants of(const Law& law, double dt) {
+    CentralConstants k;
+    k.half_dt = 0.5 * dt;
+    k.inv_m = 1.0 / law.surface.m_eff;
+    k.half_dt_over_m = k.half_dt * k.inv_m;
+    if constexpr (Law::constant_dashpot) k.steady_inverse = 1.0 / (1.0 + law.at(0.0).eta_n * k.half_dt_over_m);
+    return k;
+  }
 };
 
 // vn: the drift velocity of approach; arel: the overlap's acceleration over
 // the last step (m/s^2); f_last: this contact's normal force then (N, 0 for
-// a new contact).
-inline CentralDashpot central_dashpot(double vn, double arel, double f_last, double half_dt, double m_eff) {
-  return {vn + half_dt * (arel + f_last / m_eff), half_dt / m_eff};
+// a new contact); full_step: the contact's dashpot weight is 1 (no onset
+// or release within the step).
+inline CentralDashpot central_dashpot(double vn, double arel, double f_last, const CentralConstants& k,
+                                      bool full_step) {
+  return {vn + k.half_dt * (arel + f_last * k.inv_m), k.half_dt_over_m, full_step ? k.steady_inverse : 0.0};
 }
 
 }  // namespace pneumap

@@ -44,6 +44,7 @@ struct HertzMindlin {
   static constexpr int spring_onset_quarters = 6;                     // F ~ s^(3/2)
   static constexpr int dashpot_onset_quarters = LocalDamping ? 1 : 0;  // eta ~ s^(1/4) or constant
   static constexpr std::string_view stiffness_key = "youngs_modulus";   // E, Pa
+  static constexpr bool constant_dashpot = !LocalDamping;              // eta_n ~ delta^(1/4) with local damping
 
   double K = 0;          // N/m^(3/2)
   double kt0 = 0;        // N/m^(3/2)

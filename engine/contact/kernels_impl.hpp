@@ -145,6 +145,7 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic
   const OnsetWeights steady = full_step(dt);
   const double half_dt = 0.5 * dt;
   const double half_dt_over_m = half_dt / c.m_eff;  // speed gained per unit force over dt/2
+  const CentralConstants central_k = CentralConstants::of(law, dt);
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
   const double* __restrict vx = p.vx.data();
@@ -187,8 +188,8 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic
               const double vn = (vxi - vx[j]) * nx + (vyi - vy[j]) * ny;
               CentralDashpot central;
               if constexpr (Central)
-                central = central_dashpot(vn, (axi - ax_last[j]) * nx + (ayi - ay_last[j]) * ny,
-                                          f_last[k], half_dt, c.m_eff);
+                central = central_dashpot(vn, (axi - ax_last[j]) * nx + (ayi - ay_last[j]) * ny, f_last[k],
+                                          central_k, false);
               const double fn = release_tail<Law, Central>(law, r - contact, vn, dt, central);
               const double Fx = rounded(-(fn * nx)), Fy = rounded(-(fn * ny));  // on i; j gets the opposite
               fxi += Fx;
@@ -224,8 +225,8 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic
       }
       CentralDashpot central;
       if constexpr (Central)
-        central = central_dashpot(vn, (axi - ax_last[j]) * nx + (ayi - ay_last[j]) * ny, f_last[k],
-                                  half_dt, c.m_eff);
+        central = central_dashpot(vn, (axi - ax_last[j]) * nx + (ayi - ay_last[j]) * ny, f_last[k], central_k,
+                                  weights.dashpot == 1.0);
       double xi_t = 0.0;
       if constexpr (Tangential) xi_t = hist[k];
       const ContactForce f = contact_force<Tangential, Cohesion, Central>(state, c, vn, vt, xi_t, weights, central);
@@ -379,8 +380,9 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
 template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Onset, bool Central>
 [[gnu::always_inline]] inline void wall_contact(const Law& law, double R, double dt, double gap, double nx, double ny,
                                                 double vxi, double vyi, double wi, double axl, double ayl,
-                                                double& xi_t, double& f_last, double& fx, double& fy, double& tq,
-                                                double& roll, double& max_overlap, long& sliding) {
+                                                const CentralConstants& central_k, double& xi_t, double& f_last,
+                                                double& fx, double& fy, double& tq, double& roll, double& max_overlap,
+                                                long& sliding) {
   constexpr bool Remember = Onset || Central;
   const SurfaceCoefficients& c = law.surface;
   const double delta = R - gap;
@@ -392,7 +394,7 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Onset, b
         if constexpr (Onset) {
           const double vn = vxi * nx + vyi * ny;
           CentralDashpot central;
-          if constexpr (Central) central = central_dashpot(vn, axl * nx + ayl * ny, f_last, half_dt, c.m_eff);
+          if constexpr (Central) central = central_dashpot(vn, axl * nx + ayl * ny, f_last, central_k, false);
           const double fn = release_tail<Law, Central>(law, -delta, vn, dt, central);
           fx -= fn * nx;
           fy -= fn * ny;
@@ -419,7 +421,8 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Onset, b
     }
   }
   CentralDashpot central;
-  if constexpr (Central) central = central_dashpot(vn, axl * nx + ayl * ny, f_last, half_dt, c.m_eff);
+  if constexpr (Central)
+    central = central_dashpot(vn, axl * nx + ayl * ny, f_last, central_k, weights.dashpot == 1.0);
   const ContactForce f = contact_force<Tangential, Cohesion, Central>(state, c, vn, vt, xi_t, weights, central);
   if constexpr (Remember) f_last = f.fn;
   sliding += f.sliding;
@@ -435,6 +438,7 @@ void wall_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
   const Law& law = *std::get_if<Law>(&ctx.wall);
   const double R = ctx.radius, dt = ctx.dt, D = ctx.width, L = ctx.length;
   const double sigma = ctx.wall_roughness;
+  const CentralConstants central_k = CentralConstants::of(law, dt);
   // A candidate's walls, its forces added to its sums; returns the walls'
   // force on it.
   auto candidate = [&](const std::int32_t i, double& max_overlap, long& sliding) __attribute__((always_inline)) {
@@ -444,8 +448,8 @@ void wall_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
     double fx = 0, fy = 0, tq = 0, roll = 0;
     auto touch = [&](int wall, double gap, double nx, double ny) __attribute__((always_inline)) {
       wall_contact<Law, Tangential, Cohesion, Rolling, Onset, Central>(
-          law, R, dt, gap, nx, ny, vxi, vyi, wi, axl, ayl, p.wall_history[wall][i], p.wall_normal_force[wall][i],
-          fx, fy, tq, roll, max_overlap, sliding);
+          law, R, dt, gap, nx, ny, vxi, vyi, wi, axl, ayl, central_k, p.wall_history[wall][i],
+          p.wall_normal_force[wall][i], fx, fy, tq, roll, max_overlap, sliding);
     };
     // A pipe wall as Sommerfeld's virtual wall (wall_roughness.hpp): the
     // element met when the contact began, a plane through where it was met

@@ -27,6 +27,7 @@ struct LinearSpringDashpot {
   static constexpr int spring_onset_quarters = 4;   // F ~ s^1
   static constexpr int dashpot_onset_quarters = 0;  // eta constant
   static constexpr std::string_view stiffness_key = "stiffness";  // kappa_n, N/m
+  static constexpr bool constant_dashpot = true;                  // eta_n whatever the overlap
 
   double kn = 0, kt = 0;        // N/m
   double eta_n = 0, eta_t = 0;  // N s/m

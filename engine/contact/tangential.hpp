@@ -40,8 +40,11 @@ template <bool Tangential, bool Cohesion, bool Central = false>
   ContactForce f;
   f.fn_spring = s.fn_spring * w.spring;  // eq. (3)
   const double eta_n = s.eta_n * w.dashpot;
-  if constexpr (Central)  // + eq. (5) at v_n, implicit in the own force
-    f.fn = (f.fn_spring + eta_n * central.base_velocity) / (1.0 + eta_n * central.half_dt_over_m);
+  if constexpr (Central) {  // + eq. (5) at v_n, implicit in the own force
+    const double share = central.steady_inverse > 0 ? central.steady_inverse
+                                                    : 1.0 / (1.0 + eta_n * central.half_dt_over_m);
+    f.fn = (f.fn_spring + eta_n * central.base_velocity) * share;
+  }
   else
     f.fn = f.fn_spring + eta_n * vn;  // + eq. (5) at v_{n-1/2}
   f.ft = 0.0;
