@@ -107,4 +107,17 @@ inline double largest_ghia_error(const GasSolver& gas, const std::vector<GhiaPoi
   return worst;
 }
 
+// A cavity's velocity fields at some moment, and the largest difference
+// of two, face by face (the time-stepping tests' error).
+struct Fields {
+  std::vector<double> u, v;
+};
+
+inline double largest_difference(const Fields& a, const Fields& b) {
+  double worst = 0;
+  for (std::size_t f = 0; f < a.u.size(); ++f) worst = std::max(worst, std::abs(a.u[f] - b.u[f]));
+  for (std::size_t f = 0; f < a.v.size(); ++f) worst = std::max(worst, std::abs(a.v[f] - b.v[f]));
+  return worst;
+}
+
 }  // namespace pneumap::test

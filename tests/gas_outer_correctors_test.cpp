@@ -34,10 +34,6 @@ constexpr double kEnd = 0.5;
 // 0.25 and 0.125.
 constexpr int kSteps[] = {16, 32, 64, 128};
 
-struct Fields {
-  std::vector<double> u, v;
-};
-
 // outer = 0: each step iterated to 1e-11 (far below its time error).
 Fields cavity_at_end(int outer, int steps) {
   GasSettings s = cavity_settings();
@@ -55,13 +51,6 @@ Fields cavity_at_end(int outer, int steps) {
     }
   }
   return {gas.u, gas.v};
-}
-
-double largest_difference(const Fields& a, const Fields& b) {
-  double worst = 0;
-  for (std::size_t f = 0; f < a.u.size(); ++f) worst = std::max(worst, std::abs(a.u[f] - b.u[f]));
-  for (std::size_t f = 0; f < a.v.size(); ++f) worst = std::max(worst, std::abs(a.v[f] - b.v[f]));
-  return worst;
 }
 
 std::vector<double> errors(int outer, const Fields& reference) {

@@ -32,10 +32,6 @@ namespace {
 
 constexpr double kEnd = 0.5;
 
-struct Fields {
-  std::vector<double> u, v;
-};
-
 // The cavity started from rest, each step converged far below its time error.
 GasSolver started_cavity(GasTimeScheme scheme) {
   GasSettings s = cavity_settings();
@@ -55,13 +51,6 @@ Fields cavity_at_end(GasTimeScheme scheme, int steps) {
     EXPECT_TRUE(r.converged && r.finite) << "step " << k << " of " << steps;
   }
   return {gas.u, gas.v};
-}
-
-double largest_difference(const Fields& a, const Fields& b) {
-  double worst = 0;
-  for (std::size_t f = 0; f < a.u.size(); ++f) worst = std::max(worst, std::abs(a.u[f] - b.u[f]));
-  for (std::size_t f = 0; f < a.v.size(); ++f) worst = std::max(worst, std::abs(a.v[f] - b.v[f]));
-  return worst;
 }
 
 // The observed orders over dt = T/8 -> T/16 -> T/32 -> T/64.

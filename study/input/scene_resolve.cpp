@@ -49,14 +49,14 @@ void SceneReader::check_sizes(const Section& particles, const Section& gas, cons
   // The grid must fit the solver's int indices and this machine's memory.
   GasGrid grid;
   const double nx = std::round(s.pipe.length / s.gas.cell), ny = std::round(s.pipe.diameter / s.gas.cell);
-  const double faces = (nx + 1) * (ny + 1);
+  const bool indexable = (nx + 1) * (ny + 1) < 2147483647.0;  // every face an int index
   const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
-  if (faces < 2147483647.0) {
+  if (indexable) {
     grid.nx = static_cast<int>(nx);
     grid.ny = static_cast<int>(ny);
   }
-  const double needed = faces < 2147483647.0 ? GasSolver::memory_bytes(grid) : std::numeric_limits<double>::infinity();
-  if (!(faces < 2147483647.0) || (memory > 0 && needed > memory))
+  const double needed = indexable ? GasSolver::memory_bytes(grid) : std::numeric_limits<double>::infinity();
+  if (!indexable || (memory > 0 && needed > memory))
     error(gas.node_or_block("cell"), "gas.cell",
           fmt::format("cell {} m gives {} x {} gas cells, which need about {} GB where this machine has {} GB "
                       "(and at most 2^31 faces); use a larger cell",
