@@ -12,9 +12,9 @@ namespace {
 struct Streams {
   explicit Streams(Particles& p)
       : x(p.x.data()), y(p.y.data()), vx(p.vx.data()), vy(p.vy.data()), w(p.omega.data()), sx(p.sx.data()),
-        sy(p.sy.data()), sw(p.somega.data()), ax(p.ax_last.data()), ay(p.ay_last.data()), fx(p.fx.data()),
-        fy(p.fy.data()), tq(p.torque.data()) {}
-  double *x, *y, *vx, *vy, *w, *sx, *sy, *sw, *ax, *ay;
+        sy(p.sy.data()), sw(p.somega.data()), ax(p.ax_last.data()), ay(p.ay_last.data()), al(p.alpha_last.data()),
+        fx(p.fx.data()), fy(p.fy.data()), tq(p.torque.data()) {}
+  double *x, *y, *vx, *vy, *w, *sx, *sy, *sw, *ax, *ay, *al;
   const double *fx, *fy, *tq;
 };
 
@@ -34,7 +34,7 @@ struct Accelerations {
 // the difference of two nearly equal positions. The first step starts from
 // v_0: s_0 = v_0 dt - a_0 dt^2 / 2, so that x_1 = x_0 + v_0 dt + a_0 dt^2/2.
 // The velocity the next step's forces see is s_{n+1} / dt.
-// Keep: store a_n for the next step's central dashpots (p.ax_last).
+// Keep: store a_n and alpha_n for the next step's central dashpots (p.ax_last, p.alpha_last).
 // Particles [lo, hi).
 template <bool Gravity, bool Start, bool Keep>
 void position_verlet(Particles& p, const IntegratorContext& c, int lo, int hi) {
@@ -50,6 +50,7 @@ void position_verlet(Particles& p, const IntegratorContext& c, int lo, int hi) {
     if constexpr (Keep) {
       s.ax[i] = ax;
       s.ay[i] = ay;
+      s.al[i] = alpha;
     }
     s.sx[i] = sx_old + ax * dt2;
     s.sy[i] = sy_old + ay * dt2;
@@ -72,14 +73,15 @@ void velocity_verlet(Particles& p, const IntegratorContext& c, int lo, int hi) {
   const Accelerations<Gravity> a(c);
 #pragma GCC ivdep
   for (int i = lo; i < hi; ++i) {
-    const double ax = a.x(s, i), ay = a.y(s, i);
+    const double ax = a.x(s, i), ay = a.y(s, i), alpha = a.spin(s, i);
     if constexpr (Keep) {
       s.ax[i] = ax;
       s.ay[i] = ay;
+      s.al[i] = alpha;
     }
     s.vx[i] += ax * kick;
     s.vy[i] += ay * kick;
-    s.w[i] += a.spin(s, i) * kick;
+    s.w[i] += alpha * kick;
     s.x[i] += s.vx[i] * dt;
     s.y[i] += s.vy[i] * dt;
   }

@@ -37,7 +37,7 @@ struct IntegratorContext {
 // start: the first step of a run, where v holds v_0 and there is no history.
 using IntegratorKernel = void (*)(Particles&, const IntegratorContext&, bool start);
 
-// keep_acceleration: store each step's a_n in p.ax_last, p.ay_last.
+// keep_acceleration: store each step's a_n in p.ax_last, p.ay_last, and alpha_n in p.alpha_last.
 IntegratorKernel select_integrator(Integrator kind, bool gravity, bool keep_acceleration);
 
 // v_n from the drift velocity and the forces of the step that led to t_n.

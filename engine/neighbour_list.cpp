@@ -67,6 +67,7 @@ void NeighbourList::save_history(const Particles& p) {
     saved_other_.clear();
     saved_value_.clear();
     saved_force_.clear();
+    saved_tangential_.clear();
     return;
   }
   const auto remembered = [&](int k) { return history[k] != 0.0 || normal_force[k] != 0.0; };
@@ -77,6 +78,7 @@ void NeighbourList::save_history(const Particles& p) {
   saved_other_.resize(saved_first_[n]);
   saved_value_.resize(saved_first_[n]);
   saved_force_.resize(saved_first_[n]);
+  saved_tangential_.resize(saved_first_[n]);
   std::vector<std::int32_t>& fill = cell_cursor_;
   fill.assign(saved_first_.begin(), saved_first_.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
@@ -87,6 +89,7 @@ void NeighbourList::save_history(const Particles& p) {
         saved_other_[slot] = std::max(a, b);
         saved_value_[slot] = history[k];
         saved_force_[slot] = normal_force[k];
+        saved_tangential_[slot] = tangential_force.empty() ? 0.0 : tangential_force[k];
       }
 }
 
@@ -163,6 +166,8 @@ void NeighbourList::restore_history(const Particles& p) {
   std::fill(history.begin(), history.end(), 0.0);
   normal_force.resize(partner.size());
   std::fill(normal_force.begin(), normal_force.end(), 0.0);
+  tangential_force.resize(partner.size());
+  std::fill(tangential_force.begin(), tangential_force.end(), 0.0);
   if (saved_other_.empty()) return;
   const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i)
@@ -173,6 +178,7 @@ void NeighbourList::restore_history(const Particles& p) {
         if (saved_other_[s] == hi) {
           history[k] = saved_value_[s];
           normal_force[k] = saved_force_[s];
+          tangential_force[k] = saved_tangential_[s];
           break;
         }
     }
@@ -215,7 +221,7 @@ void NeighbourList::build_incoming() {
 
 void NeighbourList::checkpoint(StateArchive& a) {
   a.section("neighbours");
-  a.io(first), a.io(partner), a.io(history), a.io(normal_force), a.io(wall_candidates);
+  a.io(first), a.io(partner), a.io(history), a.io(normal_force), a.io(tangential_force), a.io(wall_candidates);
   a.io(x_built_), a.io(y_built_), a.io(rebuilds_);
   if (a.loading()) {
     pair_forces.list = -1;  // the threaded loop plans this list again

@@ -43,6 +43,7 @@ class NeighbourList {
   std::vector<std::int32_t> partner;  // size pair_count
   std::vector<double> history;        // tangential spring displacement, m
   std::vector<double> normal_force;   // N, at the last step; 0: not in contact then
+  std::vector<double> tangential_force;  // N, along t, at the last step (the central tangential dashpot)
   // Slots of the particles that may touch a wall before the next rebuild
   // (within R + skin of one): the wall loop visits only these.
   std::vector<std::int32_t> wall_candidates;
@@ -102,7 +103,7 @@ class NeighbourList {
   std::vector<std::int32_t> scratch_id_;
   // Saved history by the lower id of each pair: other id and values.
   std::vector<std::int32_t> saved_first_, saved_other_;
-  std::vector<double> saved_value_, saved_force_;
+  std::vector<double> saved_value_, saved_force_, saved_tangential_;
 };
 
 }  // namespace pneumap

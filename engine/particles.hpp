@@ -37,12 +37,17 @@ struct Particles {
   // the central dashpot's velocity estimate extrapolates it
   // (engine/contact/dashpot_velocity.hpp; kept only when a scene uses it).
   std::vector<double> ax_last, ay_last;
+  // The angular acceleration (rad/s^2) the last step applied: the central
+  // tangential dashpot's estimate of the contact points' velocity (likewise).
+  std::vector<double> alpha_last;
   // Tangential spring displacement (m) of each particle's contact with each
   // of the four walls: y = 0, y = D, x = 0, x = L.
   std::vector<double> wall_history[4];
   // The normal force (N) of each wall contact at the last step, 0 when
   // there was none (the central dashpot and the release tail).
   std::vector<double> wall_normal_force[4];
+  // And its tangential force (N, along t = z x n; the central tangential dashpot).
+  std::vector<double> wall_tangential_force[4];
   // Rough pipe walls only (empty otherwise): the virtual wall element each
   // particle is in contact with at y = 0 and y = D
   // (engine/contact/wall_roughness.hpp): its inclination (rad, a turn of
@@ -95,10 +100,11 @@ struct Particles {
 
   // Every per-particle double array, for permuting together (the gas ones
   // are empty in scenes without gas).
-  std::array<std::vector<double>*, 42> arrays() {
+  std::array<std::vector<double>*, 47> arrays() {
     return {&x,  &y,  &vx, &vy, &omega, &fx, &fy, &torque, &rolling_torque, &sx, &sy, &somega, &ax_last, &ay_last,
-            &wall_history[0], &wall_history[1], &wall_history[2], &wall_history[3],
+            &alpha_last, &wall_history[0], &wall_history[1], &wall_history[2], &wall_history[3],
             &wall_normal_force[0], &wall_normal_force[1], &wall_normal_force[2], &wall_normal_force[3],
+            &wall_tangential_force[0], &wall_tangential_force[1], &wall_tangential_force[2], &wall_tangential_force[3],
             &wall_inclination[0], &wall_inclination[1], &wall_anchor_x[0], &wall_anchor_x[1],
             &wall_anchor_y[0], &wall_anchor_y[1], &wall_anchor_overlap[0], &wall_anchor_overlap[1],
             &wall_anchor_travel[0], &wall_anchor_travel[1], &gas_ux, &gas_uy, &gas_porosity, &gas_beta, &pressure_fx, &pressure_fy,

@@ -74,18 +74,19 @@ TEST(Extreme, DtJustOverThePrintedCriticalDtIsRefusedNamingTheLimit) {
                  {"stability limit", fmt::format("limit {:.4g} s", critical)});
 }
 
-// With time.run_above_critical_dt the same scene at 5 times the limit
+// With time.run_above_critical_dt the same scene at 7 times the limit
 // runs, and the engine's checks stop it: status unstable, exit 3 (what the
 // stability map's region above the line shows). The printed limit is a
 // bound for a close-packed plane: this loose bed still settles cleanly at
-// 3 times it (measured: largest overlap 0.5 % of d over 0.3 s) and blows
-// up at 5 times, within 0.02 s.
+// 3 times it (measured: largest overlap 0.5 % of d over 0.3 s); it blew up
+// at 5 times until the tangential dashpot took its own force implicitly
+// (issue 30), and now runs its 0.05 s there and blows up at 7 times.
 TEST(Extreme, DtFarOverTheLimitRunsWhenAskedAndIsStoppedAsUnstable) {
   TempDir dir;
   Scene s;
   s.time = "  duration: 0.05\n";
   const double critical = printed_critical_dt(dir, s.yaml());
-  s.time += fmt::format("  dt: {:.6e}\n  run_above_critical_dt: true\n", 5.0 * critical);
+  s.time += fmt::format("  dt: {:.6e}\n  run_above_critical_dt: true\n", 7.0 * critical);
   const Result check = dir.run("check " + shell_quote(dir.write("over.yaml", s.yaml())));
   EXPECT_EQ(check.code, 0) << check.err;
   EXPECT_TRUE(contains(check.out, "ABOVE the critical dt")) << check.out;

@@ -14,14 +14,20 @@ ContactModel select_law(const ContactLaw& law, const ContactPartners& p) {
 
 }  // namespace
 
+// A particle's share of 1/m_t: 1/m + R^2/I.
+double tangential_compliance(const SceneParams& s) {
+  const double R = 0.5 * s.particles.diameter;
+  return 1.0 / particle_mass(s.particles) + R * R / particle_inertia(s.particles);
+}
+
 ContactModel pair_contact_model(const SceneParams& s) {
   const double m = particle_mass(s.particles), R = 0.5 * s.particles.diameter;
-  return select_law(s.contact, {0.5 * m, m, 0.5 * R, &s.contact, &s.contact});
+  return select_law(s.contact, {0.5 * m, 0.5 / tangential_compliance(s), m, 0.5 * R, &s.contact, &s.contact});
 }
 
 ContactModel wall_contact_model(const SceneParams& s) {
   const double m = particle_mass(s.particles), R = 0.5 * s.particles.diameter;
-  return select_law(s.wall, {m, m, R, &s.contact, &s.wall});
+  return select_law(s.wall, {m, 1.0 / tangential_compliance(s), m, R, &s.contact, &s.wall});
 }
 
 const SurfaceCoefficients& surface_of(const ContactModel& m) {

@@ -26,6 +26,10 @@ struct SurfaceCoefficients {
   double cohesion = 0;  // N
   double rolling = 0;   // m, mu_r (eq. 12)
   double m_eff = 0;     // kg: m/2 for a pair of equal particles, m against a wall
+  // kg: the mass the contact points' relative tangential motion has, 1/m_t
+  // = sum over the bodies of 1/m + R^2/I (a sphere's I = 2/5 m R^2: m_t =
+  // 2/7 m_eff); the central tangential dashpot's own term (tangential.hpp).
+  double m_t = 0;
 
   bool has_tangential() const { return friction > 0 || cohesion > 0; }
 };

@@ -28,7 +28,22 @@
 //            so the scheme is as stable as drift's (a chain of contacts at
 //            zeta 0.35-1 has the same step limit).
 //
-// The tangential dashpot keeps the drift velocity.
+// The tangential dashpot (eq. 6) reads the contact points' relative
+// tangential velocity the same way: v_t,n = v_t,n-1/2 + (dt/2) a_t,n, a_t
+// the relative tangential acceleration of the contact points, the last
+// step's (translation along t and R times the spins' angular
+// accelerations) plus the change of this contact's own tangential force,
+// taken implicitly with the tangential mass m_t (1/m_t = sum of 1/m +
+// R^2/I over the bodies):
+//
+//   f_t = -(k_t xi + eta_t v_tc) / (1 + eta_t dt / (2 m_t)),
+//   v_tc = v_t,n-1/2 + dt/2 (a_t,n-1 - f_t,n-1 / m_t),
+//
+// and the Coulomb cap is held against that central force (a sliding
+// contact's spring is set so that spring and dashpot at v_t,n equal the
+// cap). The spring's displacement xi_n = xi_n-1 + v_t,n-1/2 dt is already
+// central (the leapfrog of the positions), so the whole contact force is
+// second order in dt.
 
 namespace pneumap {
 
@@ -41,6 +56,10 @@ struct CentralDashpot {
   // law of constant eta, over a full step), so that the kernel need not
   // divide; 0: contact_force divides.
   double steady_inverse = 0;
+  double tangential_base = 0;   // m/s, v_tc
+  double half_dt_over_mt = 0;   // s/kg, dt / (2 m_t)
+  double half_over_mt = 0;      // 1/kg, 1 / (2 m_t)
+  double steady_t_inverse = 0;  // 1 / (1 + eta_t dt / (2 m_t)) as steady_inverse; 0: divide
 };
 
 // What every contact of a kernel call shares.
@@ -49,6 +68,9 @@ struct CentralConstants {
   double inv_m = 0;           // 1/kg, 1 / m_eff
   double half_dt_over_m = 0;  // s/kg
   double steady_inverse = 0;  // 1 / (1 + eta_n dt / (2 m_eff)) of a constant-eta law; 0 for others
+  // The tangential reading's: 1 / m_t, dt / (2 m_t), 1 / (2 m_t), and
+  // 1 / (1 + eta_t dt / (2 m_t)) of a constant-eta law (0 for others).
+  double inv_mt = 0, half_dt_over_mt = 0, half_over_mt = 0, steady_t_inverse = 0;
   template <class Law>
   static CentralConstants of(const Law& law, double dt) {
     CentralConstants k;
@@ -56,6 +78,12 @@ struct CentralConstants {
     k.inv_m = 1.0 / law.surface.m_eff;
     k.half_dt_over_m = k.half_dt * k.inv_m;
     if constexpr (Law::constant_dashpot) k.steady_inverse = 1.0 / (1.0 + law.at(0.0).eta_n * k.half_dt_over_m);
+    if (law.surface.m_t > 0) {
+      k.inv_mt = 1.0 / law.surface.m_t;
+      k.half_dt_over_mt = k.half_dt * k.inv_mt;
+      k.half_over_mt = 0.5 * k.inv_mt;
+      if constexpr (Law::constant_dashpot) k.steady_t_inverse = 1.0 / (1.0 + law.at(0.0).eta_t * k.half_dt_over_mt);
+    }
     return k;
   }
 };
@@ -67,6 +95,18 @@ struct CentralConstants {
 inline CentralDashpot central_dashpot(double vn, double arel, double f_last, const CentralConstants& k,
                                       bool full_step) {
   return {vn + k.half_dt * (arel + f_last * k.inv_m), k.half_dt_over_m, full_step ? k.steady_inverse : 0.0};
+}
+
+// The tangential part: vt, the drift velocity of the contact points along
+// t; at_rel, their relative tangential acceleration over the last step;
+// ft_last, this contact's tangential force then (N, along t on the first
+// body; 0 for a new contact).
+inline void central_tangential(CentralDashpot& c, double vt, double at_rel, double ft_last, const CentralConstants& k,
+                               bool full_step) {
+  c.tangential_base = vt + k.half_dt * (at_rel - ft_last * k.inv_mt);
+  c.half_dt_over_mt = k.half_dt_over_mt;
+  c.half_over_mt = k.half_over_mt;
+  c.steady_t_inverse = full_step ? k.steady_t_inverse : 0.0;
 }
 
 }  // namespace pneumap

@@ -84,7 +84,7 @@ struct HertzMindlin {
     } else {
       c.cn = c.ct = law.damping;  // damping_is: coefficient
     }
-    c.surface = {law.friction, law.cohesion, law.rolling_friction, p.m_eff};
+    c.surface = {law.friction, law.cohesion, law.rolling_friction, p.m_eff, p.m_t};
     return c;
   }
 

@@ -18,6 +18,29 @@
 
 namespace pneumap::contact_loops {
 
+// The part of a step's window a contact that has just parted was still in
+// contact, as a fraction of dt (0 if none). vn < 0 (parting), gap > 0 (m).
+[[gnu::always_inline]] inline double release_fraction(double gap, double vn, double dt) {
+  if (vn >= 0.0) return 0.0;
+  return std::max(0.0, 0.5 - gap / (-vn * dt));
+}
+
+// The release tail's tangential force: over the part of the window still
+// in contact, the last step's tangential force held, but never above
+// Coulomb's cap c + tan(phi) f_cn, which falls to c at the release
+// (capped_impulse). Left out (a spring still stretched at release, as
+// cohesion keeps it), the tail would lose O(dt).
+template <class Law>
+[[gnu::always_inline]] inline double release_tail_tangential(const Law& law, double ft_last, double gap, double vn,
+                                                             double dt) {
+  const double s = release_fraction(gap, vn, dt) * dt;  // in contact for s of the window
+  if (s <= 0.0 || ft_last == 0.0) return 0.0;
+  const SurfaceCoefficients& c = law.surface;
+  const double fall = c.friction * law.at(-vn * s).fn_spring;  // the cap's part that falls, at the window's start
+  const double held = capped_impulse(std::abs(ft_last), c.cohesion, fall, 0.25 * Law::spring_onset_quarters, 0.0, 1.0);
+  return std::copysign(held * s / dt, ft_last);
+}
+
 // The release tail (onset.hpp) of a contact that has just parted: its
 // normal force over the part of the window it was still in contact, or 0.
 // vn < 0 (parting), gap > 0 (m).
@@ -157,12 +180,16 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic
   double* __restrict f_last = nl.normal_force.data();
   const double* __restrict ax_last = p.ax_last.data();
   const double* __restrict ay_last = p.ay_last.data();
+  const double* __restrict alpha_last = p.alpha_last.data();
+  double* __restrict ft_last = nl.tangential_force.data();
+  constexpr bool CentralT = Central && Tangential;  // the tangential dashpot at v_t,n
   double max_overlap = max_overlap_out;
   long sliding = 0;
 
   for (int i = lo; i < hi; ++i) {
     const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], wi = w[i];
     const double axi = Central ? ax_last[i] : 0.0, ayi = Central ? ay_last[i] : 0.0;
+    const double ali = CentralT ? alpha_last[i] : 0.0;
     double fxi = 0, fyi = 0, tqi = 0, rolli = 0;
     for (int k = first[i]; k < first[i + 1]; ++k) {
       const int j = partner[k];
@@ -191,12 +218,19 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic
                 central = central_dashpot(vn, (axi - ax_last[j]) * nx + (ayi - ay_last[j]) * ny, f_last[k],
                                           central_k, false);
               const double fn = release_tail<Law, Central>(law, r - contact, vn, dt, central);
-              const double Fx = rounded(-(fn * nx)), Fy = rounded(-(fn * ny));  // on i; j gets the opposite
+              const double ft = CentralT ? release_tail_tangential(law, ft_last[k], r - contact, vn, dt) : 0.0;
+              const double Fx = rounded(-(fn * nx) - ft * ny), Fy = rounded(-(fn * ny) + ft * nx);  // on i; j the opposite
               fxi += Fx;
               fyi += Fy;
               sink.force(k, j, Fx, Fy);
+              if constexpr (CentralT) {
+                const double T = rounded(R * ft);
+                tqi += T;
+                sink.torques(k, j, T, 0.0);
+              }
             }
             f_last[k] = 0.0;
+            if constexpr (CentralT) ft_last[k] = 0.0;
           }
         }
         continue;
@@ -217,20 +251,34 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic
         // step: its release is timed with the speed at t, not v_{n-1/2}.
         const double push = vn < 0 ? half_dt_over_m * state.fn_spring : 0.0;
         const double vn_now = vn - push;
-        if (delta < std::abs(vn_now) * dt) {
+        // Parting, a tangential contact is timed two steps ahead: Coulomb's
+        // falling cap may take its force off a step before the release.
+        if (delta < std::abs(vn_now) * (Tangential && vn_now <= 0 ? 2.0 * dt : dt)) {
           const double e = time_to_surface(dx, dy, push * nx - dvx, push * ny - dvy, contact2);
-          if (vn_now > 0 || e < half_dt)  // a release later than dt/2 is the next step's
+          if (vn_now > 0 || e < half_dt) {  // a release later than dt/2 is the next step's
             weights = onset_weights<Law::spring_onset_quarters, Law::dashpot_onset_quarters>(e, dt);
+            weights.touch = vn_now > 0;
+          }
+          if (vn_now <= 0) {
+            weights.release = e;
+            weights.spring_power = 0.25 * Law::spring_onset_quarters;
+          }
         }
       }
       CentralDashpot central;
       if constexpr (Central)
         central = central_dashpot(vn, (axi - ax_last[j]) * nx + (ayi - ay_last[j]) * ny, f_last[k], central_k,
                                   weights.dashpot == 1.0);
+      // The contact points' relative tangential acceleration over the last
+      // step: (a_i - a_j) . t + R (alpha_i + alpha_j).
+      if constexpr (CentralT)
+        central_tangential(central, vt, -(axi - ax_last[j]) * ny + (ayi - ay_last[j]) * nx + R * (ali + alpha_last[j]),
+                           ft_last[k], central_k, weights.dashpot == 1.0);
       double xi_t = 0.0;
       if constexpr (Tangential) xi_t = hist[k];
       const ContactForce f = contact_force<Tangential, Cohesion, Central>(state, c, vn, vt, xi_t, weights, central);
       if constexpr (Remember) f_last[k] = f.fn;
+      if constexpr (CentralT) ft_last[k] = f.ft;
       if constexpr (Tangential) {
         hist[k] = xi_t;
         sliding += f.sliding;
@@ -380,10 +428,11 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
 template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Onset, bool Central>
 [[gnu::always_inline]] inline void wall_contact(const Law& law, double R, double dt, double gap, double nx, double ny,
                                                 double vxi, double vyi, double wi, double axl, double ayl,
-                                                const CentralConstants& central_k, double& xi_t, double& f_last,
+                                                const CentralConstants& central_k, double alphal, double& xi_t, double& f_last, double& ft_last,
                                                 double& fx, double& fy, double& tq, double& roll, double& max_overlap,
                                                 long& sliding) {
   constexpr bool Remember = Onset || Central;
+  constexpr bool CentralT = Central && Tangential;
   const SurfaceCoefficients& c = law.surface;
   const double delta = R - gap;
   const double half_dt = 0.5 * dt;
@@ -398,8 +447,15 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Onset, b
           const double fn = release_tail<Law, Central>(law, -delta, vn, dt, central);
           fx -= fn * nx;
           fy -= fn * ny;
+          if constexpr (CentralT) {
+            const double ft = release_tail_tangential(law, ft_last, -delta, vn, dt);
+            fx -= ft * ny;
+            fy += ft * nx;
+            tq += R * ft;
+          }
         }
         f_last = 0.0;
+        if constexpr (CentralT) ft_last = 0.0;
       }
     }
     return;
@@ -414,17 +470,25 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Onset, b
     // delta / vn ago, or will cross it back in delta / |vn| (with the
     // speed at t: the spring still pushes, see pair_contacts).
     const double vn_now = vn < 0 ? vn - half_dt * state.fn_spring / c.m_eff : vn;
-    if (delta < std::abs(vn_now) * dt) {
+    if (delta < std::abs(vn_now) * (Tangential && vn_now <= 0 ? 2.0 * dt : dt)) {  // as pair_rows
       const double e = delta / std::abs(vn_now);
-      if (vn_now > 0 || e < half_dt)  // a release later than dt/2 is the next step's
+      if (vn_now > 0 || e < half_dt) {  // a release later than dt/2 is the next step's
         weights = onset_weights<Law::spring_onset_quarters, Law::dashpot_onset_quarters>(e, dt);
+        weights.touch = vn_now > 0;
+      }
+      if (vn_now <= 0) {
+        weights.release = e;
+        weights.spring_power = 0.25 * Law::spring_onset_quarters;
+      }
     }
   }
   CentralDashpot central;
   if constexpr (Central)
     central = central_dashpot(vn, axl * nx + ayl * ny, f_last, central_k, weights.dashpot == 1.0);
+  if constexpr (CentralT) central_tangential(central, vt, -axl * ny + ayl * nx + R * alphal, ft_last, central_k, weights.dashpot == 1.0);
   const ContactForce f = contact_force<Tangential, Cohesion, Central>(state, c, vn, vt, xi_t, weights, central);
   if constexpr (Remember) f_last = f.fn;
+  if constexpr (CentralT) ft_last = f.ft;
   sliding += f.sliding;
   fx += -f.fn * nx - f.ft * ny;
   fy += -f.fn * ny + f.ft * nx;
@@ -445,11 +509,12 @@ void wall_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
     const double xi = p.x[i], yi = p.y[i];
     const double vxi = p.vx[i], vyi = p.vy[i], wi = p.omega[i];
     const double axl = Central ? p.ax_last[i] : 0.0, ayl = Central ? p.ay_last[i] : 0.0;
+    const double alphal = Central && Tangential ? p.alpha_last[i] : 0.0;
     double fx = 0, fy = 0, tq = 0, roll = 0;
     auto touch = [&](int wall, double gap, double nx, double ny) __attribute__((always_inline)) {
       wall_contact<Law, Tangential, Cohesion, Rolling, Onset, Central>(
-          law, R, dt, gap, nx, ny, vxi, vyi, wi, axl, ayl, central_k, p.wall_history[wall][i],
-          p.wall_normal_force[wall][i], fx, fy, tq, roll, max_overlap, sliding);
+          law, R, dt, gap, nx, ny, vxi, vyi, wi, axl, ayl, central_k, alphal, p.wall_history[wall][i],
+          p.wall_normal_force[wall][i], p.wall_tangential_force[wall][i], fx, fy, tq, roll, max_overlap, sliding);
     };
     // A pipe wall as Sommerfeld's virtual wall (wall_roughness.hpp): the
     // element met when the contact began, a plane through where it was met

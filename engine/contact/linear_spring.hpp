@@ -51,7 +51,7 @@ struct LinearSpringDashpot {
     };
     c.eta_n = eta(c.kn);
     c.eta_t = eta(c.kt);
-    c.surface = {law.friction, law.cohesion, law.rolling_friction, p.m_eff};
+    c.surface = {law.friction, law.cohesion, law.rolling_friction, p.m_eff, p.m_t};
     return c;
   }
 

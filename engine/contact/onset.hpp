@@ -46,9 +46,18 @@ struct OnsetWeights {
   double spring = 1.0;
   double dashpot = 1.0;
   double loaded_time = 0.0;  // s, time the tangential spring was stretched in this step
+  bool touch = false;        // the contact began loaded_time ago (not a release)
+  double constant = 1.0;     // the weight of a force constant from the touch on
+  // A parting contact within a step of its release: the time from t_n to
+  // the release (s; -1 if none so near), dt, and the power p of the
+  // normal spring's fall with the time left, f_cn ~ u^p (the law's spring
+  // exponent): what Coulomb's falling cap needs (tangential.hpp).
+  double release = -1.0;
+  double step = 0.0;
+  double spring_power = 1.0;
 };
 
-inline OnsetWeights full_step(double dt) { return {1.0, 1.0, dt}; }
+inline OnsetWeights full_step(double dt) { return {1.0, 1.0, dt, false, 1.0, -1.0, dt, 1.0}; }
 
 // (e + dt/2)^(p+1) / ((p + 1) e^p dt), with p = 1 and p = 0 written out:
 // they are the linear law's, and the common case.
@@ -64,7 +73,7 @@ inline OnsetWeights onset_weights(double elapsed, double dt) {
     const double p = 0.25 * quarters;
     return std::pow(reach, p + 1.0) / ((p + 1.0) * std::pow(e, p) * dt);
   };
-  return {weight(SpringQuarters), weight(DashpotQuarters), e};
+  return {weight(SpringQuarters), weight(DashpotQuarters), e, false, reach / dt, -1.0, dt, 0.25 * SpringQuarters};
 }
 
 // A tail of `in_contact` = s seconds at the start of the window, with the
