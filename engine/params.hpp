@@ -131,14 +131,17 @@ struct TimeParams {
   double dt = 0;             // s, DEM step (auto already resolved)
   bool dt_was_auto = true;   // for reporting only
   // dt: auto = the collision time / steps_per_collision (or the critical
-  // dt if that is smaller). 50: the analytic impact errors stay under 1 %
-  // from 20 steps (0.13 % at 50; studies/convergence-dt-*.yaml), but the
-  // paper's vertical plug moves faster as the step grows (+0.9 % of its
-  // mean velocity at 50, 1.6 standard errors of three seeds; +1.8 % and
-  // +2.3 % at 25 and 20, 4-5 standard errors:
-  // studies/convergence-paper-vertical.yaml): 50 is the fewest that leaves
-  // both reference cases within their seeds' spread.
-  double steps_per_collision = 50.0;
+  // dt if that is smaller). 20: the analytic impact errors stay under 1 %
+  // from 20 steps (the central pair restitution 0.83 %; the tangential
+  // impacts 1e-4 of their speed, tests/tangential_order_test.cpp), and with
+  // the tangential terms second order both reference cases stay within
+  // their seeds' spread of 100 steps down to 20 (the vertical plug's
+  // velocity -0.2 %, the horizontal solids' 0.0 %, every share within a
+  // standard error; at 15 the vertical plug share falls 12 % and two of
+  // three labels are lost: studies/convergence-dem-step-*.yaml, three
+  // seeds, 2026-12-22). Before the tangential terms were second order the
+  // plug sped up as the step grew (+2.3 % at 20), and the default was 50.
+  double steps_per_collision = 20.0;
   double fluid_dt = 1.0e-4;  // s, the fluid step when fixed
   // fluid_dt: auto: each fluid step is the whole number of DEM steps that
   // brings the gas CFL nearest fluid_cfl from below (Simulation::adaptive_fluid_substeps).

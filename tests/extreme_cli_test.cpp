@@ -42,9 +42,10 @@ TEST_P(Stiffness, SettlingBedRunsCleanWithAutoDt) {
   expect_clean(o);
   const double dt = number_of(o.summary, "dt");
   EXPECT_LE(dt, stability_number(o.summary, "critical_dt"));
-  // Table 1's 5e3 N/m gives tc / 50 = 2.410e-6 s; dt sqrt(k) stays that
-  // within the shortening that makes dt divide output.every.
-  EXPECT_NEAR(dt * std::sqrt(k / 5e3), 2.410e-6, 0.02 * 2.410e-6) << "k " << k;
+  // Table 1's 5e3 N/m gives tc / 20 = 6.024e-6 s (the default 20 steps
+  // per collision); dt sqrt(k) stays that within the shortening that makes
+  // dt divide output.every.
+  EXPECT_NEAR(dt * std::sqrt(k / 5e3), 6.024e-6, 0.02 * 6.024e-6) << "k " << k;
 }
 
 INSTANTIATE_TEST_SUITE_P(Extreme, Stiffness, ::testing::Values(5e3, 5e4, 5e5, 5e6, 5e7),
@@ -466,9 +467,9 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(Extreme, StepCountJustUnderTheLimitIsAccepted) {
   TempDir dir;
   Scene s;
-  // Table 1's 5e3 N/m gives dt 2.410e-6 s (tests above); dt scales as
-  // 1/sqrt(k), so 0.01 s is 2^53 steps at k = 5e3 (2^53 2.41e-6 / 0.01)^2.
-  const double k_edge = 5e3 * std::pow(9007199254740992.0 * 2.410e-6 / 0.01, 2);
+  // Table 1's 5e3 N/m gives dt 6.024e-6 s (tests above); dt scales as
+  // 1/sqrt(k), so 0.01 s is 2^53 steps at k = 5e3 (2^53 6.024e-6 / 0.01)^2.
+  const double k_edge = 5e3 * std::pow(9007199254740992.0 * 6.024e-6 / 0.01, 2);
   s.contact = fmt::format("  stiffness: {:.6e}\n", 0.9 * k_edge);
   const Result under = dir.run("check " + shell_quote(dir.write("under.yaml", s.yaml())));
   EXPECT_EQ(under.code, 0) << under.err;

@@ -85,12 +85,12 @@ TEST_F(SceneFile, FluidDtAutoKeys) {
 // dt: auto takes the collision time over time.steps_per_collision.
 TEST_F(SceneFile, StepsPerCollisionSetsDtAuto) {
   const std::string base = "particles: {count: 10}\ntime:\n  duration: 0.1\n";
-  const SceneParams fifty = load(base);  // the default
-  const SceneParams twenty = load(base + "  steps_per_collision: 20\n");
+  const SceneParams twenty = load(base);  // the default
+  const SceneParams fifty = load(base + "  steps_per_collision: 50\n");
   const SceneParams two_hundred = load(base + "  steps_per_collision: 200\n");
-  const double tc = stability_figures(fifty).collision_time;
-  EXPECT_NEAR(fifty.time.dt, tc / 50, 1e-3 * tc / 50);  // within the shortening that divides output.every
-  EXPECT_NEAR(twenty.time.dt, tc / 20, 1e-3 * tc / 20);
+  const double tc = stability_figures(twenty).collision_time;
+  EXPECT_NEAR(twenty.time.dt, tc / 20, 1e-3 * tc / 20);  // within the shortening that divides output.every
+  EXPECT_NEAR(fifty.time.dt, tc / 50, 1e-3 * tc / 50);
   EXPECT_NEAR(two_hundred.time.dt, tc / 200, 1e-3 * tc / 200);
   EXPECT_NE(check_report("scene.yaml", two_hundred).find("collision time / 200"), std::string::npos);
   EXPECT_EQ(error_on(base + "  dt: 1.0e-6\n  steps_per_collision: 20\n", "time.steps_per_collision").line, 5);

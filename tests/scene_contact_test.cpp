@@ -92,7 +92,8 @@ TEST_F(SceneFile, ReferenceSpeedAutoAndGiven) {
 }
 
 // pneumap check states the speed a Hertz collision time is for, and the
-// time is Hertz's at that speed; dt: auto takes a 50th of it.
+// time is Hertz's at that speed; dt: auto takes a 20th of it (the default
+// time.steps_per_collision).
 TEST_F(SceneFile, CheckStatesTheHertzCollisionTimeAtTheReferenceSpeed) {
   const std::string path =
       write("hertz.yaml", std::string(base) + "contact:\n  model: hertz\n  damping: 0\n  reference_speed: 5\n");
@@ -103,7 +104,7 @@ TEST_F(SceneFile, CheckStatesTheHertzCollisionTimeAtTheReferenceSpeed) {
   const double e_star = 1.0e9 / (2 * (1 - 0.09));
   const double tc = 2.87 * std::pow(0.25 * m * m / (0.5 * R * e_star * e_star * 5.0), 0.2);
   EXPECT_NEAR(stability_figures(s).pair.collision_time, tc, 2e-3 * tc);
-  EXPECT_LE(s.time.dt, stability_figures(s).collision_time / 50 * (1 + 1e-12));
+  EXPECT_LE(s.time.dt, stability_figures(s).collision_time / 20 * (1 + 1e-12));
 }
 
 }  // namespace

@@ -59,7 +59,7 @@ TEST_F(SceneFile, MinimalSceneTakesTable1Defaults) {
   EXPECT_DOUBLE_EQ(s.time.duration, 2.0);
   EXPECT_TRUE(s.time.fluid_dt_auto);
   EXPECT_DOUBLE_EQ(s.time.fluid_cfl, 0.25);
-  EXPECT_DOUBLE_EQ(s.time.steps_per_collision, 50);
+  EXPECT_DOUBLE_EQ(s.time.steps_per_collision, 20);
   EXPECT_EQ(s.time.integrator, Integrator::verlet);
   EXPECT_TRUE(s.time.contact_onset);
   EXPECT_TRUE(s.time.dt_was_auto);
@@ -462,7 +462,7 @@ TEST_F(SceneFile, CheckReportStatesTheStabilityFigures) {
                             "critical dt: ", "chosen dt: ", "dt / collision time: ", "steps: ", "fluid dt: ",
                             "DEM sub-steps per fluid step: ", "restitution", "damping ratio"})
     EXPECT_NE(report.find(label), std::string::npos) << label << " missing from\n" << report;
-  EXPECT_NE(report.find("auto: collision time / 50 (time.steps_per_collision)"), std::string::npos) << report;
+  EXPECT_NE(report.find("auto: collision time / 20 (time.steps_per_collision)"), std::string::npos) << report;
   const long long steps = std::llround(s.time.duration / s.time.dt);
   EXPECT_NE(report.find(fmt::format("steps: {}\n", steps)), std::string::npos) << report;
 }
