@@ -17,21 +17,13 @@ Needs the runs' frames (output.every and frames on, the default).
 import argparse
 import collections
 import json
-import math
 import os
 import sqlite3
 import subprocess
 import sys
 import tempfile
 
-
-def mean_se(values):
-    n = len(values)
-    m = sum(values) / n
-    if n < 2:
-        return m, float("nan")
-    var = sum((v - m) ** 2 for v in values) / (n - 1)
-    return m, math.sqrt(var / n)
+from convergence_table import mean_se  # the same folder: a seed set's mean and standard error
 
 
 def window_statistics(pneumap, folder, start, end):
