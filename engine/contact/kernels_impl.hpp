@@ -18,11 +18,12 @@
 
 namespace pneumap::contact_loops {
 
-// The part of a step's window a contact that has just parted was still in
-// contact, as a fraction of dt (0 if none). vn < 0 (parting), gap > 0 (m).
-[[gnu::always_inline]] inline double release_fraction(double gap, double vn, double dt) {
+// How long a contact that has just parted was still in contact within this
+// step's window (s, 0 if none): it parted gap / |vn| ago, the window began
+// dt/2 ago. vn < 0 (parting), gap > 0 (m).
+[[gnu::always_inline]] inline double time_in_tail(double gap, double vn, double dt) {
   if (vn >= 0.0) return 0.0;
-  return std::max(0.0, 0.5 - gap / (-vn * dt));
+  return std::max(0.0, 0.5 * dt - gap / -vn);
 }
 
 // The release tail's tangential force: over the part of the window still
@@ -33,7 +34,7 @@ namespace pneumap::contact_loops {
 template <class Law>
 [[gnu::always_inline]] inline double release_tail_tangential(const Law& law, double ft_last, double gap, double vn,
                                                              double dt) {
-  const double s = release_fraction(gap, vn, dt) * dt;  // in contact for s of the window
+  const double s = time_in_tail(gap, vn, dt);
   if (s <= 0.0 || ft_last == 0.0) return 0.0;
   const SurfaceCoefficients& c = law.surface;
   const double fall = c.friction * law.at(-vn * s).fn_spring;  // the cap's part that falls, at the window's start
@@ -47,8 +48,7 @@ template <class Law>
 template <class Law, bool Central>
 [[gnu::always_inline]] inline double release_tail(const Law& law, double gap, double vn, double dt,
                                                   const CentralDashpot& central) {
-  if (vn >= 0.0) return 0.0;
-  const double in_contact = 0.5 * dt - gap / -vn;
+  const double in_contact = time_in_tail(gap, vn, dt);
   if (in_contact <= 0.0) return 0.0;
   const ContactState state = law.at(-vn * in_contact);
   const OnsetWeights w =
