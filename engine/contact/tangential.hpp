@@ -124,23 +124,28 @@ template <bool Tangential, bool Cohesion, bool Central = false>
     // stuck kept an error of order eta_t v_t of its force, one that slid
     // once more did not, an O(dt) error that changed sign with where in
     // the step the touch fell.)
-    // A full step's kick is its state's force (held below is f.ft then).
-    const bool full = w.constant == 1.0 && !w.touch;
-    double v_dashpot = vt;  // the velocity eq. (6) reads at t_n
-    if constexpr (Central) {
-      if (w.touch)
-        v_dashpot = vt + (f.ft - f_touch * w.constant) / w.spring * w.loaded_time * central.half_over_mt;
-      else
-        v_dashpot = central.tangential_base + central.half_dt_over_mt * f.ft;
+    // A full step's kick is its state's force; otherwise the state's force
+    // is spring and dashpot at t_n, the dashpot at the velocity eq. (6)
+    // reads then.
+    double held = f.ft;
+    if (w.constant != 1.0 || w.touch) {
+      double v_dashpot = vt;
+      if constexpr (Central) {
+        if (w.touch)
+          v_dashpot = vt + (f.ft - f_touch * w.constant) / w.spring * w.loaded_time * central.half_over_mt;
+        else
+          v_dashpot = central.tangential_base + central.half_dt_over_mt * f.ft;
+      }
+      held = -(s.kt * xi + s.eta_t * v_dashpot);
     }
     double cap = c.friction * s.fn_spring, kicked_cap = c.friction * f.fn_spring;
     if constexpr (Cohesion) {
       cap += c.cohesion;
       kicked_cap += c.cohesion * w.constant;  // constant over the window's part in contact
     }
-    const double held = full ? f.ft : -(s.kt * xi + s.eta_t * v_dashpot);
     if (std::abs(held) > cap) {
       const double sign = held < 0 ? -1.0 : 1.0;
+      double v_dashpot = vt;  // at the cap
       if constexpr (Central) v_dashpot = central.tangential_base + central.half_dt_over_mt * sign * kicked_cap;
       if (s.kt > 0) xi = -(sign * cap + s.eta_t * v_dashpot) / s.kt;
       f.ft = sign * kicked_cap;
