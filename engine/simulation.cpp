@@ -160,7 +160,7 @@ void Simulation::checkpoint(StateArchive& a) {
   a.io(g.wall_seconds), a.io(g.pressure_drop_integral), a.io(g.pressure_drop_square_integral), a.io(g.fluid_time);
   a.io(g.min_fluid_dt), a.io(g.max_fluid_dt);
   a.io(g.window_from), a.io(g.window_pressure_drop_integral), a.io(g.window_pressure_drop_square_integral);
-  a.io(g.window_time);
+  a.io(g.window_time), a.io(g.window_wall_impulse), a.io(g.window_wall_time);
   p_.checkpoint(a);
   neighbours_.checkpoint(a);
   bool has_gas = gas_ != nullptr;
@@ -253,6 +253,10 @@ void Simulation::step() {
   watch_.sliding_contact_steps += cw.sliding_contacts;
   watch_.wall_impulse[0] += cw.wall_fx * dt_;
   watch_.wall_impulse[1] += cw.wall_fy * dt_;
+  if (plan_.gas && time() - dt_ >= gas_watch_.window_from - 0.5 * dt_) {  // the step just taken began in the window
+    gas_watch_.window_wall_impulse += cw.wall_fx * dt_;
+    gas_watch_.window_wall_time += dt_;
+  }
   if (ratio > unstable_overlap_ratio) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "overlap of %.3g d exceeds %.2g d: the contact law cannot hold this step", ratio,

@@ -60,6 +60,16 @@ struct GasWatch {
   double window_pressure_drop_integral = 0;         // Pa s
   double window_pressure_drop_square_integral = 0;  // Pa^2 s
   double window_time = 0;                           // s
+  // The walls' impulse on the particles along the pipe axis (x) over the
+  // DEM steps from window_from on, and their duration: the mean force the
+  // pipe walls and the closed ends exert, which the momentum balance of
+  // the column needs beside the drop (tests/gas_coupled_test.cpp): in a
+  // vertical bed, drop = (weight - wall force) / A + the gas column, over
+  // a window long against the bed's motion; in a horizontal pipe, minus
+  // the wall force over A is the share of the drop that moves the solids
+  // against the walls' friction.
+  double window_wall_impulse = 0;  // N s
+  double window_wall_time = 0;     // s
 
   // The time means since gas.start (fluid steps of different lengths, with
   // fluid_dt: auto, weigh by their length).
@@ -74,6 +84,7 @@ struct GasWatch {
   double window_pressure_noise() const {
     return deviation(window_pressure_drop_integral, window_pressure_drop_square_integral, window_time);
   }
+  double window_wall_force() const { return window_wall_time > 0 ? window_wall_impulse / window_wall_time : 0.0; }
   static double deviation(double integral, double square_integral, double time) {
     if (time <= 0) return 0.0;
     const double mean = integral / time;

@@ -48,6 +48,19 @@ def runs(db, study):
     return out
 
 
+def as_setting(v):
+    """A number where the value is one, else the word itself (an axis such
+    as gas.outer_correctors: auto, 1, 2)."""
+    try:
+        return float(v)
+    except ValueError:
+        return v
+
+
+def shown(s):
+    return f"{s:g}" if isinstance(s, float) else s
+
+
 def setting_of(key, axis, base):
     """The case's value of axis (the base's where the key names none), or
     None for a case of another axis."""
@@ -55,7 +68,7 @@ def setting_of(key, axis, base):
     for part in filter(None, key.split(";")):
         name, _, v = part.partition("=")
         if name == axis:
-            value = float(v)
+            value = as_setting(v)
         elif name != "seed":
             return None
     return value
@@ -72,7 +85,7 @@ def mean_se(xs):
 
 def main():
     db, study, axis = sys.argv[1:4]
-    base = float(sys.argv[4]) if len(sys.argv) > 4 else float("nan")
+    base = as_setting(sys.argv[4]) if len(sys.argv) > 4 else float("nan")
     by = defaultdict(lambda: defaultdict(list))
     for key, m in runs(db, study):
         s = setting_of(key, axis, base)
@@ -81,14 +94,14 @@ def main():
         for name, _ in METRICS:
             if name in m and m[name] is not None:
                 by[s][name].append(m[name])
-    settings = sorted(by)
+    settings = sorted(by, key=lambda s: (isinstance(s, str), s if isinstance(s, str) else 0.0, s if isinstance(s, float) else 0.0))
     print(f"{study}: {axis}")
     head = f"| {axis} | seeds | " + " | ".join(label for _, label in METRICS) + " |"
     print(head)
     print("|" + " --- |" * (2 + len(METRICS)))
     stats = {}
     for s in settings:
-        row = [f"{s:g}", str(len(by[s]["suspended_share"]))]
+        row = [shown(s), str(len(by[s]["suspended_share"]))]
         for name, _ in METRICS:
             mu, se = mean_se(by[s][name])
             stats[(s, name)] = (mu, se)
@@ -99,12 +112,14 @@ def main():
     for name, label in METRICS[:3]:
         for k in range(len(settings) - 2):
             f1, f2, f4 = (stats[(settings[k + i], name)] for i in range(3))
+            if any(isinstance(settings[k + i], str) for i in range(3)):
+                continue
             if not (abs(settings[k + 1] / settings[k] - 2) < 1e-9 and abs(settings[k + 2] / settings[k + 1] - 2) < 1e-9):
                 continue
             d1, d2 = f2[0] - f1[0], f4[0] - f2[0]
             noise1 = 2 * math.hypot(f1[1], f2[1])
             noise2 = 2 * math.hypot(f2[1], f4[1])
-            where = f"{settings[k]:g}/{settings[k + 1]:g}/{settings[k + 2]:g}"
+            where = "/".join(shown(settings[k + i]) for i in range(3))
             if abs(d1) <= noise1 or abs(d2) <= noise2 or d1 * d2 <= 0:
                 print(f"  {label} at {where}: differences {d2:+.3g}, {d1:+.3g} "
                       f"(two standard errors {noise2:.2g}, {noise1:.2g}): order not defined by the data")

@@ -166,6 +166,33 @@ TEST(GasCoupled, FreelyFluidisedBedDropIsItsWeightOverTheCrossSection) {
   EXPECT_NEAR(bed.drop, expected, 0.01 * weight);
 }
 
+// The balance as summary.json gives it (gas.pressure_drop_window_mean and
+// gas.wall_stress_window): a bed that the gas cannot lift (0.05 m/s, a
+// twentieth of its minimum fluidisation velocity) rests on the closed
+// bottom, and over a window after it has settled the walls carry what the
+// gas does not: drop + wall stress = W/A + the gas column. 1 %: the bed is
+// at rest (no momentum term), and the drop read between the end cells'
+// centres misses half a cell of the bed's own drop (its drag, ~2 % of the
+// weight here, over 4 mm of a 4 cm bed: 0.1 % of W/A).
+TEST(GasCoupled, RestingBedsWallsCarryWhatTheGasDoesNot) {
+  SceneParams s = vertical_bed_scene(0.5, 0.05, 200, 1.05);
+  s.gas.pressure_gradient_force = true;
+  Simulation sim(s, s.particles.list);
+  sim.set_pressure_window(0.1);
+  ASSERT_TRUE(sim.advance_to(0.4)) << sim.watch().reason;
+  const double d = s.particles.diameter, Vp = std::numbers::pi * d * d * d / 6;
+  const double A = s.pipe.diameter * s.pipe.thickness, g = 9.81;
+  const double weight = 200 * particle_mass(s.particles) * g / A;
+  const double gas_column = s.gas.density * g * (s.pipe.length - 200 * Vp / A);
+  const GasWatch& w = sim.gas_watch();
+  const double walls = w.window_wall_force() / A, drop = w.window_pressure_drop_mean();
+  std::printf("resting bed: drop %.2f Pa + walls %.2f Pa = %.2f Pa; W/A %.2f + gas column %.2f = %.2f Pa\n", drop,
+              walls, drop + walls, weight, gas_column, weight + gas_column);
+  EXPECT_NEAR(w.window_wall_time, 0.3, 2 * sim.dt());
+  EXPECT_GT(walls, 0.9 * weight);  // the gas at 0.05 m/s carries a few per cent
+  EXPECT_NEAR(drop + walls, weight + gas_column, 0.01 * weight);
+}
+
 TEST(GasCoupled, FluidisedBedWithoutPressureForceCarriesDragOverPorosity) {
   const BedFigures off = fluidised_bed(false);
   std::printf("fluidised bed, pressure-gradient force off: drop %.1f Pa; sum(f/eps)/A + rho g L = %.1f Pa; "

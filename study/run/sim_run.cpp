@@ -29,6 +29,13 @@ namespace {
 
 // Energy is conserved only without dashpots, friction and rolling
 // resistance; only then is its drift a figure of merit.
+// The walls' mean axial force on the particles over the pressure window,
+// per cross-section (Pa; GasWatch::window_wall_impulse): the drop's
+// balance needs it beside the bed's weight.
+double wall_stress_window(const SceneParams& s, const Simulation& sim) {
+  return sim.gas_watch().window_wall_force() / (s.pipe.diameter * s.pipe.thickness);
+}
+
 bool conservative(const SceneParams& s) {
   auto lossless = [](const ContactLaw& c) {
     const bool elastic = c.damping_is == DampingIs::restitution ? c.damping == 1 : c.damping == 0;
@@ -163,6 +170,7 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
     j.field("pressure_window_start", g.window_from);
     j.field("pressure_drop_window_mean", g.window_pressure_drop_mean());
     j.field("pressure_noise_window", g.window_pressure_noise());
+    j.field("wall_stress_window", wall_stress_window(s, sim));
     j.end_object();
   }
   j.field("neighbour_rebuilds", sim.neighbour_rebuilds());
@@ -440,6 +448,7 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
       r.metrics.push_back({"pressure_noise_ratio", sim.gas_watch().pressure_noise() / std::abs(mean)});
     r.metrics.push_back({"pressure_drop_window_mean", sim.gas_watch().window_pressure_drop_mean()});
     r.metrics.push_back({"pressure_noise_window", sim.gas_watch().window_pressure_noise()});
+    r.metrics.push_back({"wall_stress_window", wall_stress_window(s, sim)});
   }
   return r;
 }
