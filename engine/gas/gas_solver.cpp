@@ -936,6 +936,21 @@ GasStepReport GasSolver::step(double dt) {
   double last_rm = std::numeric_limits<double>::infinity();  // the last iteration's predicted mass residual
   for (int it = 0; it < settings_.max_iterations; ++it) {
     mass_fluxes();
+    // Step 1b, where the start is far from this step's continuity (the
+    // start's fluxes are current; the source just computed is the one the
+    // correction needs). Taken before the first assembly, which it would
+    // only replace, except in a weighing step: there the start's own
+    // residual decides between the two starts first (below).
+    const bool weighed = it == 0 && unextrapolated >= 0;
+    const auto predict = [&] {
+      return it == 0 && settings_.pressure_predictor && w.factorised &&
+             continuity_source(dt) > kPredictAbove * settings_.tolerance * mass_scale;
+    };
+    if (!weighed && predict()) {
+      correct_from_source();
+      mass_fluxes();
+      ++w.predicted_starts;
+    }
     // The u and v equations are independent: two threads when there are.
     double ru = 0, rv = 0;
     const auto assemble = [&] { parallel_pair(threads_, [&] { ru = assemble_u(); }, [&] { rv = assemble_v(); }); };
@@ -953,7 +968,7 @@ GasStepReport GasSolver::step(double dt) {
       report.finite = report.converged;
       break;
     }
-    if (it == 0 && unextrapolated >= 0 && unextrapolated < ru + rv) {
+    if (weighed && unextrapolated < ru + rv) {
       u = u_old_;  // the last step's fields are the better start
       v = v_old_;
       p = w.p_prev;
@@ -965,11 +980,8 @@ GasStepReport GasSolver::step(double dt) {
       ++w.unextrapolated_starts;
       w.extrapolation_won = false;
     }
-    // Step 1b, where the start is far from this step's continuity (the
-    // start's fluxes are current; the source just computed is the one the
-    // correction needs).
-    if (it == 0 && settings_.pressure_predictor && w.factorised &&
-        continuity_source(dt) > kPredictAbove * settings_.tolerance * mass_scale) {
+    // Step 1b in a weighing step, from the start chosen.
+    if (weighed && predict()) {
       correct_from_source();
       mass_fluxes();
       assemble();
