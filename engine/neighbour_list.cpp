@@ -33,31 +33,44 @@ int NeighbourList::cell_y(double y) const {
   return std::clamp(static_cast<int>(y * inv_hy_), 0, ny_ - 1);
 }
 
+namespace {
+
+// How many of the particles [lo, hi) have moved more than sqrt(limit2)
+// since the list was built (x, y against xb, yb; Periodic: the shorter
+// way round a pipe of this length). A count, not the largest move: it
+// needs no order, and the loop's locals (no lambda's captures, which the
+// vectoriser reads as memory each pass) let it run in vector registers.
+template <bool Periodic>
+double count_moved(const double* __restrict x, const double* __restrict y, const double* __restrict xb,
+                   const double* __restrict yb, long lo, long hi, double limit2, double length) {
+  const double half_length = 0.5 * length;
+  double count = 0;
+#pragma omp simd reduction(+ : count)
+  for (long i = lo; i < hi; ++i) {
+    double dx = x[i] - xb[i];
+    if constexpr (Periodic) dx -= (dx > half_length) * length - (dx < -half_length) * length;
+    const double dy = y[i] - yb[i];
+    count += dx * dx + dy * dy > limit2 ? 1.0 : 0.0;
+  }
+  return count;
+}
+
+}  // namespace
+
 bool NeighbourList::needs_rebuild(const Particles& p) const {
   const std::size_t n = p.size();
   if (x_built_.size() != n) return true;
   const double limit2 = 0.25 * skin_ * skin_;
-  const double half_length = 0.5 * length_;
-  const double length = length_;
-  const bool periodic = periodic_;
-  const double* x = p.x.data();
-  const double* y = p.y.data();
-  const double* xb = x_built_.data();
-  const double* yb = y_built_.data();
-  auto moved2 = [&](std::size_t i) {
-    double dx = x[i] - xb[i];
-    if (periodic) dx -= (dx > half_length) * length - (dx < -half_length) * length;
-    const double dy = y[i] - yb[i];
-    return dx * dx + dy * dy;
-  };
-  // A max: the same on any number of threads.
-  const double worst = parallel_blocks_max(threads_, static_cast<long>(n), 0.0, [&](long lo, long hi) {
-    double w = 0;
-#pragma omp simd reduction(max : w)
-    for (long i = lo; i < hi; ++i) w = std::max(w, moved2(i));
-    return w;
+  const double *x = p.x.data(), *y = p.y.data(), *xb = x_built_.data(), *yb = y_built_.data();
+  // The most of any block: the same on any number of threads. (Written
+  // as a max over particles inside a lambda it was one scalar chain, a
+  // vmaxsd's latency a particle: 1.2 ns a particle-step, 10 % of
+  // settle-2000's first 0.1 s.)
+  const double moved = parallel_blocks_max(threads_, static_cast<long>(n), 0.0, [&](long lo, long hi) {
+    return periodic_ ? count_moved<true>(x, y, xb, yb, lo, hi, limit2, length_)
+                     : count_moved<false>(x, y, xb, yb, lo, hi, limit2, length_);
   });
-  return worst > limit2;
+  return moved > 0;
 }
 
 void NeighbourList::save_history(const Particles& p) {
