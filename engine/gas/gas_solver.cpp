@@ -868,12 +868,22 @@ void GasSolver::neighbour_correction() {
   const double* dv = w.dv.data();
   for (int j = 1; j < ny; ++j) {
     const int row = nx * j;
-    for (int i = 0; i < nx; ++i) {
-      const int f = row + i;
-      const double east = i + 1 < nx ? mv.aE[f] * dv[f + 1] : 0.0;
-      const double west = i > 0 ? mv.aW[f] * dv[f - 1] : 0.0;
-      v[f] += (east + west + mv.aN[f] * dv[f + nx] + mv.aS[f] * dv[f - nx]) / mv.aP[f];
-    }
+    const double* aP = mv.aP.data() + row;
+    const double* aE = mv.aE.data() + row;
+    const double* aW = mv.aW.data() + row;
+    const double* aN = mv.aN.data() + row;
+    const double* aS = mv.aS.data() + row;
+    const double* d = dv + row;
+    double* __restrict vr = v.data() + row;
+    // The first and last faces of the row have no west and no east
+    // neighbour; the ones between, in a loop without branches.
+    const auto face = [&](int i, double east, double west) __attribute__((always_inline)) {
+      vr[i] += (east + west + aN[i] * d[i + nx] + aS[i] * d[i - nx]) / aP[i];
+    };
+    face(0, aE[0] * d[1], 0.0);
+#pragma omp simd
+    for (int i = 1; i < nx - 1; ++i) face(i, aE[i] * d[i + 1], aW[i] * d[i - 1]);
+    face(nx - 1, 0.0, aW[nx - 1] * d[nx - 2]);
   }
 }
 
