@@ -203,10 +203,13 @@ void NeighbourList::find_wall_candidates(const Particles& p) {
   const double reach = 0.5 * (cutoff_ - skin_) + skin_;
   const double side_reach = reach + wall_reach_beyond_;
   wall_candidates.clear();
+  wall_reach.clear();
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const bool side = p.y[i] < side_reach || p.y[i] > width_ - side_reach;
-    const bool end = !periodic_ && (p.x[i] < reach || p.x[i] > length_ - reach);
-    if (side || end) wall_candidates.push_back(static_cast<std::int32_t>(i));
+    const unsigned walls = (p.y[i] < side_reach ? 1u : 0u) | (p.y[i] > width_ - side_reach ? 2u : 0u) |
+                           (!periodic_ && p.x[i] < reach ? 4u : 0u) | (!periodic_ && p.x[i] > length_ - reach ? 8u : 0u);
+    if (walls == 0) continue;
+    wall_candidates.push_back(static_cast<std::int32_t>(i));
+    wall_reach.push_back(static_cast<std::uint8_t>(walls));
   }
 }
 
@@ -234,7 +237,7 @@ void NeighbourList::build_incoming() {
 
 void NeighbourList::checkpoint(StateArchive& a) {
   a.section("neighbours");
-  a.io(first), a.io(partner), a.io(history), a.io(normal_force), a.io(tangential_force), a.io(wall_candidates);
+  a.io(first), a.io(partner), a.io(history), a.io(normal_force), a.io(tangential_force), a.io(wall_candidates), a.io(wall_reach);
   a.io(x_built_), a.io(y_built_), a.io(rebuilds_);
   if (a.loading()) {
     pair_forces.list = -1;  // the threaded loop plans this list again

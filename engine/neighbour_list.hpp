@@ -47,6 +47,12 @@ class NeighbourList {
   // Slots of the particles that may touch a wall before the next rebuild
   // (within R + skin of one): the wall loop visits only these.
   std::vector<std::int32_t> wall_candidates;
+  // Beside each candidate, the walls it may reach (bit w: wall w, 0 y = 0,
+  // 1 y = width, 2 x = 0, 3 x = length, the end walls only when closed):
+  // a wall it was farther than R + skin from at the build it cannot touch
+  // before the next, and it kept no history there (it would have been
+  // within reach), so the loop leaves that wall out.
+  std::vector<std::uint8_t> wall_reach;
 
   // The list read by partner (kept with threads > 1): the pairs in which slot
   // j is the partner, in_pair[in_first[j] .. in_first[j+1]), each with the

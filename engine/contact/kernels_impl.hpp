@@ -437,7 +437,8 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Onset, b
   const double delta = R - gap;
   const double half_dt = 0.5 * dt;
   if (delta <= 0) {
-    if constexpr (Tangential) xi_t = 0.0;
+    if constexpr (Tangential)
+      if (xi_t != 0.0) xi_t = 0.0;  // stored only when set, as pair_rows
     if constexpr (Remember) {
       if (f_last != 0.0) {
         if constexpr (Onset) {
@@ -505,7 +506,7 @@ void wall_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
   const CentralConstants central_k = CentralConstants::of(law, dt);
   // A candidate's walls, its forces added to its sums; returns the walls'
   // force on it.
-  auto candidate = [&](const std::int32_t i, double& max_overlap, long& sliding) __attribute__((always_inline)) {
+  auto candidate = [&](const std::int32_t i, unsigned walls, double& max_overlap, long& sliding) __attribute__((always_inline)) {
     const double xi = p.x[i], yi = p.y[i];
     const double vxi = p.vx[i], vyi = p.vy[i], wi = p.omega[i];
     const double axl = Central ? p.ax_last[i] : 0.0, ayl = Central ? p.ay_last[i] : 0.0;
@@ -597,11 +598,13 @@ void wall_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
       }
       touch(wall, gap, nx, ny);
     };
-    touch_pipe_wall(0, yi, 0.0, -1.0);     // y = 0
-    touch_pipe_wall(1, D - yi, 0.0, 1.0);  // y = D
+    // Only the walls within its reach (NeighbourList::wall_reach): the
+    // others would add nothing, in the same order.
+    if (walls & 1u) touch_pipe_wall(0, yi, 0.0, -1.0);     // y = 0
+    if (walls & 2u) touch_pipe_wall(1, D - yi, 0.0, 1.0);  // y = D
     if constexpr (EndWalls) {
-      touch(2, xi, -1.0, 0.0);     // x = 0
-      touch(3, L - xi, 1.0, 0.0);  // x = L
+      if (walls & 4u) touch(2, xi, -1.0, 0.0);     // x = 0
+      if (walls & 8u) touch(3, L - xi, 1.0, 0.0);  // x = L
     }
     p.fx[i] += fx;
     p.fy[i] += fy;
@@ -613,9 +616,10 @@ void wall_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
   long sliding = 0;
   double wall_fx = 0, wall_fy = 0;
   const std::vector<std::int32_t>& candidates = nl.wall_candidates;
+  const std::uint8_t* reach = nl.wall_reach.data();
   if (ctx.threads <= 1) {
-    for (const std::int32_t i : candidates) {
-      const auto [fx, fy] = candidate(i, max_overlap, sliding);
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      const auto [fx, fy] = candidate(candidates[c], reach[c], max_overlap, sliding);
       wall_fx += fx;
       wall_fy += fy;
     }
@@ -628,7 +632,7 @@ void wall_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
     fxs.resize(count);
     fys.resize(count);
 #pragma omp parallel for num_threads(ctx.threads) reduction(max : max_overlap) reduction(+ : sliding) schedule(static)
-    for (long c = 0; c < count; ++c) std::tie(fxs[c], fys[c]) = candidate(candidates[c], max_overlap, sliding);
+    for (long c = 0; c < count; ++c) std::tie(fxs[c], fys[c]) = candidate(candidates[c], reach[c], max_overlap, sliding);
     for (long c = 0; c < count; ++c) {
       wall_fx += fxs[c];
       wall_fy += fys[c];
