@@ -842,18 +842,25 @@ void GasSolver::correct() {
 // u'_P = (sum(a_nb u'_nb) + arm (p'_W - p'_E)) / aP. SIMPLE keeps only the
 // pressure term; this adds the rest, with the coefficients of the
 // momentum solve (a fixed face has none, and its u' is 0).
+namespace {
+
+// One row of a 5-point system's coefficients, from entry `offset` on.
+struct CoefficientRow {
+  const double *aP, *aE, *aW, *aN, *aS;
+  CoefficientRow(const FivePointSystem& m, int offset)
+      : aP(m.aP.data() + offset), aE(m.aE.data() + offset), aW(m.aW.data() + offset), aN(m.aN.data() + offset),
+        aS(m.aS.data() + offset) {}
+};
+
+}  // namespace
+
 void GasSolver::neighbour_correction() {
   Work& w = *work_;
   const int nx = grid_.nx, ny = grid_.ny, su = nx + 1;
-  const FivePointSystem& mu = w.mom_u;
   const double* du = w.du.data();
   for (int j = 0; j < ny; ++j) {
     const int row = su * j;
-    const double* aP = mu.aP.data() + row;
-    const double* aE = mu.aE.data() + row;
-    const double* aW = mu.aW.data() + row;
-    const double* aN = mu.aN.data() + row;
-    const double* aS = mu.aS.data() + row;
+    const auto [aP, aE, aW, aN, aS] = CoefficientRow(w.mom_u, row);
     const double* d = du + row;
     const double* dN = j + 1 < ny ? d + su : w.zero_row.data();  // no neighbour: its coefficient is 0
     const double* dS = j > 0 ? d - su : w.zero_row.data();
@@ -864,15 +871,10 @@ void GasSolver::neighbour_correction() {
     // has no coefficients at all.
     ur[nx] += (aW[nx] * d[nx - 1] + aN[nx] * dN[nx] + aS[nx] * dS[nx]) / aP[nx];
   }
-  const FivePointSystem& mv = w.mom_v;
   const double* dv = w.dv.data();
   for (int j = 1; j < ny; ++j) {
     const int row = nx * j;
-    const double* aP = mv.aP.data() + row;
-    const double* aE = mv.aE.data() + row;
-    const double* aW = mv.aW.data() + row;
-    const double* aN = mv.aN.data() + row;
-    const double* aS = mv.aS.data() + row;
+    const auto [aP, aE, aW, aN, aS] = CoefficientRow(w.mom_v, row);
     const double* d = dv + row;
     double* __restrict vr = v.data() + row;
     // The first and last faces of the row have no west and no east
