@@ -1,0 +1,32 @@
+# Issue 29 (and issue 32's stationarity): the 30 m/s / 0.16 case of
+# stationary-gas-step-30-016.yaml run on to 8 s (7.5 s of gas): over
+# 1-4 s its solids slow from 25.3 to 21.2 m/s and its suspension climbs,
+# each half-second window beyond the seeds' spread of the last, so the
+# 1 % targets of issue 29 need a later window. The finest gas step (CFL
+# 0.0625: at the default DEM step, tc / 20, one DEM step a gas step, the
+# tightly coupled value) against the default 0.25, three seeds each; the
+# window the last two seconds (6-8 s), the frames for any other
+# (window_series.py).
+#
+#   pneumap run studies/stationary-long-30-016.yaml --db results/stationary-long.sqlite -j 2
+#   python3 studies/window_series.py results/stationary-long.sqlite stationary-long-30-016 --width 1.0 --from 1.0
+study: stationary-long-30-016
+scene:
+  name: paper-horizontal
+  pipe: {orientation: horizontal, length: 1.0, diameter: 0.04, ends: closed_until_gas}
+  particles: {loading: 0.16, diameter: 2.8e-3, density: 1123, init: block, spacing: 1.2}
+  contact: {stiffness: 5.0e3, damping: 0.35, friction: 0.3}
+  gas: {density: 1.205, viscosity: 1.8e-5, velocity: 30.0, start: 0.5, cell: 4.0e-3}
+  time: {duration: 8.0, fluid_dt: auto, fluid_cfl: 0.0625}
+  output: {every: 0.01}
+sweep_mode: one_at_a_time
+sweep:
+  time.fluid_cfl: [0.25]
+seeds: [1, 2, 3]
+classify:
+  from: 6.0
+reference:
+  - {metric: suspended_share, value: finest, source: "classifier: share in suspension"}
+  - {metric: mean_axial_velocity, value: finest, source: "mean solids velocity"}
+  - {metric: pressure_drop_window_mean, value: finest, source: "time-averaged pressure drop over the window"}
+  - {metric: regime, value: finest}
