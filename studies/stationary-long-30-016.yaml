@@ -4,7 +4,7 @@
 # each half-second window beyond the seeds' spread of the last, so the
 # 1 % targets of issue 29 need a later window. The finest gas step (CFL
 # 0.0625: at the default DEM step, tc / 20, one DEM step a gas step, the
-# tightly coupled value) against the default 0.25, three seeds each; the
+# tightly coupled value) against the default 0.25 and 0.5, three seeds each; the
 # window the last two seconds (6-8 s), the frames for any other
 # (window_series.py).
 #
@@ -21,7 +21,7 @@ scene:
   output: {every: 0.01}
 sweep_mode: one_at_a_time
 sweep:
-  time.fluid_cfl: [0.25]
+  time.fluid_cfl: [0.25, 0.5]
 seeds: [1, 2, 3]
 classify:
   from: 6.0

@@ -693,11 +693,17 @@ TEST(Cli, TwoSweepsShareOneDatabase) {
   const std::string a = dir.write("a.yaml", "study: a\nscene: base.yaml\nsweep: {particles.seed: [1, 2, 3, 4]}\n");
   const std::string b = dir.write("b.yaml", "study: b\nscene: base.yaml\nsweep: {particles.seed: [5, 6, 7, 8]}\n");
   const std::string db = (dir / "shared.sqlite").string();
-  const std::string cmd = fmt::format("cd {0} && ({1} run {2} --db {4} -j 1 --quiet & {1} run {3} --db {4} -j 1 --quiet & "
-                                      "{1} run {2} --db {4} -j 1 --quiet & wait) >/dev/null 2>&1 </dev/null",
-                                      shell_quote(dir.path().string()), shell_quote(PNEUMAP_BINARY), shell_quote(a),
-                                      shell_quote(b), shell_quote(db));
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  // Each run's exit code and stderr in its own file, for the message if one fails.
+  const std::string cmd = fmt::format(
+      "cd {0} && ({1} run {2} --db {4} -j 1 --quiet 2>err1.txt; echo $? >rc1.txt) & "
+      "(cd {0} && {1} run {3} --db {4} -j 1 --quiet 2>err2.txt; echo $? >rc2.txt) & "
+      "(cd {0} && {1} run {2} --db {4} -j 1 --quiet 2>err3.txt; echo $? >rc3.txt) & wait",
+      shell_quote(dir.path().string()), shell_quote(PNEUMAP_BINARY), shell_quote(a), shell_quote(b), shell_quote(db));
+  ASSERT_EQ(std::system(("(" + cmd + ") >/dev/null 2>&1 </dev/null").c_str()), 0);
+  for (int k = 1; k <= 3; ++k) {
+    const std::string rc = read_text(dir / ("rc" + std::to_string(k) + ".txt"));
+    ASSERT_EQ(rc, "0\n") << "run " << k << " exited " << rc << ": " << read_text(dir / ("err" + std::to_string(k) + ".txt"));
+  }
   pneumap::Database d(db, pneumap::Database::Mode::read_only);
   EXPECT_EQ(*d.query("SELECT COUNT(*) FROM runs WHERE status = 'done'").rows.at(0).at(0), "8");
   // two sweeps of study a at once ran each of its cases once
