@@ -836,12 +836,6 @@ void GasSolver::correct() {
   for (std::size_t c = 0; c < p.size(); ++c) p[c] += ap * pc[c];
 }
 
-// PISO's second corrector, its first half: the velocity correction u' of
-// the last pressure correction moves each face's neighbours too, and the
-// momentum equations say by how much it moves the face itself:
-// u'_P = (sum(a_nb u'_nb) + arm (p'_W - p'_E)) / aP. SIMPLE keeps only the
-// pressure term; this adds the rest, with the coefficients of the
-// momentum solve (a fixed face has none, and its u' is 0).
 namespace {
 
 // One row of a 5-point system's coefficients, from entry `offset` on.
@@ -854,6 +848,12 @@ struct CoefficientRow {
 
 }  // namespace
 
+// PISO's second corrector, its first half: the velocity correction u' of
+// the last pressure correction moves each face's neighbours too, and the
+// momentum equations say by how much it moves the face itself:
+// u'_P = (sum(a_nb u'_nb) + arm (p'_W - p'_E)) / aP. SIMPLE keeps only the
+// pressure term; this adds the rest, with the coefficients of the
+// momentum solve (a fixed face has none, and its u' is 0).
 void GasSolver::neighbour_correction() {
   Work& w = *work_;
   const int nx = grid_.nx, ny = grid_.ny, su = nx + 1;
