@@ -145,12 +145,14 @@ struct TimeParams {
   double fluid_dt = 1.0e-4;  // s, the fluid step when fixed
   // fluid_dt: auto: each fluid step is the whole number of DEM steps that
   // brings the gas CFL nearest fluid_cfl from below (Simulation::adaptive_fluid_substeps).
-  // The default target, 0.25: at 0.5 the paper's 30 m/s / 0.16 horizontal
-  // case keeps a third of the solids in suspension that it keeps at 0.25
-  // (studies/convergence-paper-horizontal-30.yaml); at 0.25 the two
-  // reference cases (studies/convergence-paper-*.yaml) are the finest.
+  // The default target, 0.5: the cheapest that keeps the paper's 30 m/s
+  // horizontal cases (0.08 and 0.16) within 0.02 of the tightly coupled
+  // suspension and 1 % of its solids velocity over their stationary
+  // windows (6-8 s, studies/stationary-long-30-0{08,16}.yaml), with the
+  // 10 m/s / 0.16 case within its seeds' spread (CFL 1 is 1.9 % fast
+  // there: studies/convergence-gas-step-10-016.yaml); README, "The gas step".
   bool fluid_dt_auto = true;
-  double fluid_cfl = 0.25;
+  double fluid_cfl = 0.5;
   // A dt above the critical dt is refused unless this is set: then it runs,
   // and the engine's instability checks must stop it (stability studies).
   bool run_above_critical_dt = false;

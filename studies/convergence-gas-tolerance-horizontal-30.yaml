@@ -20,7 +20,7 @@ scene:
   particles: {loading: 0.16, diameter: 2.8e-3, density: 1123, init: block, spacing: 1.2}
   contact: {stiffness: 5.0e3, damping: 0.35, friction: 0.3}
   gas: {density: 1.205, viscosity: 1.8e-5, velocity: 30.0, start: 0.5, cell: 4.0e-3, tolerance: 1.0e-6}
-  time: {duration: 2.0}
+  time: {duration: 2.0, fluid_cfl: 0.25}
   output: {every: 0.01}
 sweep_mode: one_at_a_time
 sweep:

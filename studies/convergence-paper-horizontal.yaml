@@ -11,8 +11,8 @@
 # per collision with a gas CFL of 0.5 and the drift dashpot (the defaults
 # first chosen, before the 30 m/s case, convergence-paper-horizontal-30.yaml,
 # moved the CFL to 0.25 and the central dashpot let the steps fall to 20;
-# today's defaults, 20 steps at a CFL of 0.25, are the
-# steps_per_collision=20 point).
+# 20 steps at a CFL of 0.25, the defaults until the CFL target became
+# 0.5, are the steps_per_collision=20 point).
 #
 #   pneumap run studies/convergence-paper-horizontal.yaml -j 1
 #   pneumap report --db results/convergence-paper-horizontal.sqlite --out results/cv-horizontal

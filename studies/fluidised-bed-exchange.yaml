@@ -16,7 +16,7 @@ scene:
   pipe: {orientation: vertical, length: 3.0, diameter: 0.04, ends: closed}
   particles: {count: 1000, init: block, spacing: 1.2}
   gas: {velocity: 3.0, start: 0.5, cell: 4.0e-3, porosity: smooth, pressure_gradient_force: true}
-  time: {duration: 4.0}
+  time: {duration: 4.0, fluid_cfl: 0.25}
   output: {every: 0.05, frames: false, gas: false}
 sweep:
   gas.drag_exchange: [cell, kernel]

@@ -32,8 +32,8 @@ scene:
   particles: {loading: 0.08, diameter: 2.8e-3, density: 1123, init: block, spacing: 1.2}
   contact: {stiffness: 5.0e3, damping: 0.35, friction: 0.3}
   gas: {density: 1.205, viscosity: 1.8e-5, velocity: 10.0, start: 0.5, cell: 4.0e-3}
-  # The engine's accuracy defaults (docs/scene.md): dt: auto at 50 steps
-  # per collision, fluid_dt: auto at a CFL of 0.25, which rides the start-up
+  # The engine's accuracy defaults (docs/scene.md): dt: auto at 20 steps
+  # per collision, fluid_dt: auto at a CFL of 0.5, which rides the start-up
   # jet (up to ~200 m/s through the settled heap at 30 m/s) with short gas
   # steps and lengthens them once the flow settles.
   time: {duration: 2.0}

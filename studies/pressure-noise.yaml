@@ -18,7 +18,7 @@ scene:
   pipe: {orientation: vertical, length: 1.0, diameter: 0.04, ends: closed}
   particles: {count: 1000, init: block, spacing: 1.2}
   gas: {velocity: 2.0, start: 0.4, cell: 4.0e-3, pressure_gradient_force: true}
-  time: {duration: 2.0}  # the accuracy defaults: dt and fluid_dt auto
+  time: {duration: 2.0, fluid_cfl: 0.25}  # the accuracy defaults: dt and fluid_dt auto
   output: {every: 0.05, frames: false, gas: false}
 sweep:
   gas.porosity: [paper_3x3, smooth]

@@ -38,6 +38,7 @@ TEST(CaseCost, TheGasPartGrowsWithTheInletVelocityAndTheGasTime) {
   s.gas.cell = 4e-3;
   s.pipe.length = 1.0;
   s.pipe.diameter = 0.04;
+  s.time.fluid_cfl = 0.25;
   const double dem = estimated_case_seconds(dem_scene());
   // 250 x 10 cells, 1.5 s of gas at CFL 0.25 of 10 m/s in 4 mm cells: 15000 fluid steps.
   EXPECT_NEAR(estimated_case_seconds(s) - dem, kSecondsPerCellStep * 2500 * 15000, 1e-9);

@@ -68,12 +68,12 @@ TEST_F(SceneFile, FluidDtAutoRidesTheStartUpJet) {
 
 TEST_F(SceneFile, FluidDtAutoKeys) {
   const SceneParams s = load(jet_scene("auto"));
-  EXPECT_DOUBLE_EQ(s.time.fluid_cfl, 0.25);
+  EXPECT_DOUBLE_EQ(s.time.fluid_cfl, 0.5);
   // dt: auto divides the frame interval instead of a fluid step.
   const double frames = s.output.every / s.time.dt;
   EXPECT_NEAR(frames, std::round(frames), 1e-6 * frames);
   const std::string report = check_report("scene.yaml", s);
-  EXPECT_NE(report.find("fluid dt: auto: CFL target 0.25"), std::string::npos) << report;
+  EXPECT_NE(report.find("fluid dt: auto: CFL target 0.5"), std::string::npos) << report;
 
   const std::string base = "particles: {count: 10}\ngas: {velocity: 5}\ntime:\n";
   EXPECT_EQ(error_on(base + "  fluid_dt: 1.0e-4\n  fluid_cfl: 0.5\n", "time.fluid_cfl").line, 5);

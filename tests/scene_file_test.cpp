@@ -58,7 +58,7 @@ TEST_F(SceneFile, MinimalSceneTakesTable1Defaults) {
   EXPECT_FALSE(s.gas.enabled);
   EXPECT_DOUBLE_EQ(s.time.duration, 2.0);
   EXPECT_TRUE(s.time.fluid_dt_auto);
-  EXPECT_DOUBLE_EQ(s.time.fluid_cfl, 0.25);
+  EXPECT_DOUBLE_EQ(s.time.fluid_cfl, 0.5);
   EXPECT_DOUBLE_EQ(s.time.steps_per_collision, 20);
   EXPECT_EQ(s.time.integrator, Integrator::verlet);
   EXPECT_TRUE(s.time.contact_onset);
