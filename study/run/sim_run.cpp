@@ -27,8 +27,6 @@
 namespace pneumap {
 namespace {
 
-// Energy is conserved only without dashpots, friction and rolling
-// resistance; only then is its drift a figure of merit.
 // The walls' mean axial force on the particles over the pressure window,
 // per cross-section (Pa; GasWatch::window_wall_impulse): the drop's
 // balance needs it beside the bed's weight.
@@ -36,6 +34,8 @@ double wall_stress_window(const SceneParams& s, const Simulation& sim) {
   return sim.gas_watch().window_wall_force() / (s.pipe.diameter * s.pipe.thickness);
 }
 
+// Energy is conserved only without dashpots, friction and rolling
+// resistance; only then is its drift a figure of merit.
 bool conservative(const SceneParams& s) {
   auto lossless = [](const ContactLaw& c) {
     const bool elastic = c.damping_is == DampingIs::restitution ? c.damping == 1 : c.damping == 0;
