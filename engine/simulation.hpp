@@ -65,9 +65,10 @@ struct GasWatch {
   // pipe walls and the closed ends exert, which the momentum balance of
   // the column needs beside the drop (tests/gas_coupled_test.cpp): in a
   // vertical bed, drop = (weight - wall force) / A + the gas column, over
-  // a window long against the bed's motion; in a horizontal pipe, minus
-  // the wall force over A is the share of the drop that moves the solids
-  // against the walls' friction.
+  // a window long against the bed's motion; in a horizontal pipe it is
+  // the walls' friction on the solids, which the drag balances (with the
+  // pressure-gradient force, minus it over A is the solids' share of the
+  // drop; without it eps dP/dx balances the drag, and the drop is larger).
   double window_wall_impulse = 0;  // N s
   double window_wall_time = 0;     // s
 
