@@ -116,8 +116,13 @@ struct GasParams {
   int max_iterations = 500;
   // gas.outer_correctors: 0 (auto) iterates each step to the tolerance;
   // N >= 1 takes N outer iterations whatever the residuals
-  // (GasSettings::outer_correctors).
-  int outer_correctors = 0;
+  // (GasSettings::outer_correctors). 1, Issa's non-iterative PISO: in the
+  // stationary windows of the reference cases at the CFL default 0.5 it
+  // keeps every statistic within the seeds' spread of the iterated step
+  // and the 30 m/s cases within issue 29's tolerances of the tightly
+  // coupled step, for 0.77-0.85 of the iterated step's run time
+  // (studies/stationary-one-pass-*.yaml, README's gas-step section).
+  int outer_correctors = 1;
   // The pressure-velocity coupling of an outer iteration (gas_solver.hpp).
   GasAlgorithm algorithm = GasAlgorithm::piso;
   // The gas's time derivatives and its convective face values

@@ -506,7 +506,9 @@ TEST(Cli, WallHitAt1e5MetresPerSecondIsUnstable) {
 // The gas phase's own watch: a fluid step that cannot converge in its
 // outer iterations, and a fluid step whose CFL is past the limit, stop the run.
 TEST(Cli, GasThatDoesNotConvergeIsUnstable) {
-  expect_unstable(small_scene() + "gas:\n  velocity: 5.0\n  start: 0.0\n  max_iterations: 1\n  tolerance: 1.0e-12\n",
+  expect_unstable(small_scene() +
+                      "gas:\n  velocity: 5.0\n  start: 0.0\n  outer_correctors: auto\n  max_iterations: 1\n"
+                      "  tolerance: 1.0e-12\n",
                   "the gas step (piso) did not converge in 1 outer iterations");
 }
 

@@ -191,11 +191,13 @@ TEST(Extreme, Gas60MetresPerSecondWithFluidDtAutoRuns) {
   EXPECT_GT(number_of(o.summary, "kinetic_energy"), 1e-2);
 }
 
-// CFL 10 at the inlet, under each gas.algorithm: a run stopped as
+// CFL 10 at the inlet, under each gas.algorithm, each step iterated
+// (outer_correctors: auto) or `passes` outer passes: a run stopped as
 // unstable for `why`, with the finite figures it had.
-Outcome run_cfl_10_start(const TempDir& dir, const std::string& algorithm, const std::string& why) {
+Outcome run_cfl_10_start(const TempDir& dir, const std::string& algorithm, const std::string& why,
+                         const std::string& passes = "auto") {
   Scene s;
-  s.gas = "  velocity: 40\n  start: 0.0\n  algorithm: " + algorithm + "\n";
+  s.gas = "  velocity: 40\n  start: 0.0\n  algorithm: " + algorithm + "\n  outer_correctors: " + passes + "\n";
   s.time = "  duration: 0.02\n  fluid_dt: 1.0e-3\n";
   Outcome o = run_sim(dir, s.yaml());
   expect_unstable(o, 0.02, why);
@@ -213,10 +215,20 @@ TEST(Extreme, GasStepThatDivergesStopsWithFiniteFigures) {
 
 // Under PISO (the default) the step converges, to a flow far beyond the
 // CFL the first-order time step can carry: stopped as unstable for that.
+// So is the default's single pass, iterated or not under either algorithm.
 TEST(Extreme, GasStepFarAboveItsCflStopsUnderPiso) {
   TempDir dir;
   const Outcome o = run_cfl_10_start(dir, "piso", "fluid CFL");
   EXPECT_GT(stability_number(o.summary, "max_cfl"), 2.0);
+}
+
+TEST(Extreme, GasStepOfOnePassFarAboveItsCflStops) {
+  for (const char* algorithm : {"piso", "simple"}) {
+    SCOPED_TRACE(algorithm);
+    TempDir dir;
+    const Outcome o = run_cfl_10_start(dir, algorithm, "fluid CFL", "1");
+    EXPECT_GT(stability_number(o.summary, "max_cfl"), 2.0);
+  }
 }
 
 // --- loading ----------------------------------------------------------------

@@ -115,9 +115,9 @@ TEST(GasOuterCorrectors, OnePassConservesMass) {
   }
 }
 
-// The scene key reaches the solver: a run with gas.outer_correctors: 1
-// takes one outer iteration a fluid step (the default iterates: more than
-// one at a tolerance of 1e-8), and says so in summary.json.
+// The scene key reaches the solver: a run with gas.outer_correctors: 1 (the
+// default) takes one outer iteration a fluid step, one with auto iterates
+// (more than one at a tolerance of 1e-8), and each says so in summary.json.
 TEST(GasOuterCorrectors, SceneKeySetsThePassesAndIsReported) {
   TempDir dir;
   const std::string base =

@@ -88,7 +88,7 @@ TEST_F(SceneFile, GasBlockGivesGasDefaultsAndKeepsClosedUntilGas) {
   EXPECT_EQ(s.gas.drag, DragLaw::di_felice);
   EXPECT_EQ(s.gas.porosity, PorosityKernel::smooth);
   EXPECT_FALSE(s.gas.pressure_gradient_force);
-  EXPECT_EQ(s.gas.outer_correctors, 0);  // auto: each step iterated to gas.tolerance
+  EXPECT_EQ(s.gas.outer_correctors, 1);  // one PISO pass a step
   EXPECT_EQ(load(std::string(minimal) + "gas:\n  outer_correctors: auto\n").gas.outer_correctors, 0);
   EXPECT_EQ(load(std::string(minimal) + "gas:\n  outer_correctors: 2\n").gas.outer_correctors, 2);
   EXPECT_EQ(s.pipe.ends, Ends::closed_until_gas);

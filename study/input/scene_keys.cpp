@@ -187,7 +187,9 @@ void SceneReader::read_gas(const Section& gas, SceneParams& s) {
   read(gas, "pressure_gradient_force", g.pressure_gradient_force);
   read(gas, "tolerance", g.tolerance, Range::positive);
   read_count(gas, "max_iterations", g.max_iterations);
-  if (const YAML::Node* n = gas.find("outer_correctors"); n && !(n->IsScalar() && n->Scalar() == "auto"))
+  if (const YAML::Node* n = gas.find("outer_correctors"); n && n->IsScalar() && n->Scalar() == "auto")
+    g.outer_correctors = 0;  // iterated to gas.tolerance
+  else if (n)
     read_count(gas, "outer_correctors", g.outer_correctors);
   read_choice(gas, "algorithm", gas_algorithm_names, g.algorithm);
   read_choice(gas, "time_scheme", gas_time_scheme_names, g.time_scheme);
