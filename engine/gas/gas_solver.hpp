@@ -121,7 +121,8 @@ struct GasSettings {
   // Outer iterations a step takes whatever its residuals: 0 iterates
   // until the tolerance (above); N >= 1 takes N and stops, as OpenFOAM's
   // PIMPLE with nOuterCorrectors N (1 with piso: Issa's non-iterative
-  // PISO, DPMFoam's default). See gas_solver.cpp, step 3.
+  // PISO, DPMFoam's default). See gas_solver.cpp, step 3. The solver's
+  // own default iterates; a scene's is one pass (SceneParams, params.hpp).
   int outer_correctors = 0;
   GasAlgorithm algorithm = GasAlgorithm::piso;
   GasTimeScheme time_scheme = GasTimeScheme::euler;
