@@ -98,6 +98,7 @@ struct GasParams {
   // 0.0625 (studies/convergence-gas-step-*.yaml).
   PorosityKernel porosity = PorosityKernel::smooth;     // engine/coupling/porosity_kernel.hpp
   DragExchange drag_exchange = DragExchange::cell;      // engine/coupling/porosity_kernel.hpp
+  PorosityTime porosity_time = PorosityTime::start;     // engine/coupling/porosity_kernel.hpp
   Porosity3d porosity_3d = Porosity3d::slab;            // engine/coupling/porosity_3d.hpp
   bool pressure_gradient_force = false;
   // Beyond the paper (engine/coupling/lift.hpp): gas.lift's Magnus and

@@ -114,6 +114,7 @@ Simulation::Simulation(const SceneParams& scene, const std::vector<ParticleInit>
     cp.drag = scene.gas.drag;
     cp.porosity = scene.gas.porosity;
     cp.drag_exchange = scene.gas.drag_exchange;
+    cp.porosity_time = scene.gas.porosity_time;
     cp.lift = scene.gas.lift;
     cp.porosity_3d = scene.gas.porosity_3d;
     coupling_ = std::make_unique<Coupling>(grid, cp);
@@ -268,15 +269,16 @@ void Simulation::step() {
 }
 
 // One fluid step (every fluid_dt once the gas flows): the porosity and
-// the drag of this moment go to the gas, the gas advances, and the
-// particles sample the new field for the DEM sub-steps that follow.
+// the drag of this moment go to the gas (the porosity, with
+// gas.porosity_time: end, that of the step's end), the gas advances, and
+// the particles sample the new field for the DEM sub-steps that follow.
 void Simulation::fluid_step() {
   const auto t0 = std::chrono::steady_clock::now();
-  coupling_->update_porosity(p_, periodic_);
-  coupling_->prepare_drag(p_, *gas_);
-  coupling_->feed_gas(p_, *gas_);
   if (scene_.time.fluid_dt_auto) fluid_substeps_ = adaptive_fluid_substeps();
   const double fluid_dt = static_cast<double>(fluid_substeps_) * dt_;
+  coupling_->update_porosity(p_, periodic_);
+  coupling_->prepare_drag(p_, *gas_);
+  coupling_->feed_gas(p_, *gas_, fluid_dt, scene_.pipe.length, scene_.pipe.diameter);
   gas_->set_inlet_fraction(inlet_fraction_at(time() + fluid_dt));  // at the step's end (implicit Euler)
   const GasStepReport r = gas_->step(fluid_dt);
   gas_speed_before_ = gas_speed_;

@@ -89,6 +89,8 @@ TEST_F(SceneFile, GasBlockGivesGasDefaultsAndKeepsClosedUntilGas) {
   EXPECT_EQ(s.gas.porosity, PorosityKernel::smooth);
   EXPECT_FALSE(s.gas.pressure_gradient_force);
   EXPECT_EQ(s.gas.outer_correctors, 1);  // one PISO pass a step
+  EXPECT_EQ(s.gas.porosity_time, PorosityTime::start);
+  EXPECT_EQ(load(std::string(minimal) + "gas:\n  porosity_time: end\n").gas.porosity_time, PorosityTime::end);
   EXPECT_EQ(load(std::string(minimal) + "gas:\n  outer_correctors: auto\n").gas.outer_correctors, 0);
   EXPECT_EQ(load(std::string(minimal) + "gas:\n  outer_correctors: 2\n").gas.outer_correctors, 2);
   EXPECT_EQ(s.pipe.ends, Ends::closed_until_gas);
@@ -225,6 +227,7 @@ TEST_F(SceneFile, OutOfRangeValuesAreRefused) {
       {"particles:\n  count: 10\ngas:\n  outer_correctors: 0\n", "gas.outer_correctors", 4},
       {"particles:\n  count: 10\ngas:\n  outer_correctors: 1.5\n", "gas.outer_correctors", 4},
       {"particles:\n  count: 10\ngas:\n  outer_correctors: some\n", "gas.outer_correctors", 4},
+      {"particles:\n  count: 10\ngas:\n  porosity_time: later\n", "gas.porosity_time", 4},
       {"particles:\n  count: 10\n  density: .inf\n", "particles.density", 3},
       {"particles:\n  count: 10\n  density: .nan\n", "particles.density", 3},
       // A particle as wide as the pipe cannot move in it.

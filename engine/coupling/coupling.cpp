@@ -21,11 +21,33 @@ Coupling::Coupling(const GasGrid& grid, const CouplingParams& params)
 // up to the particles' (before the floor).
 void Coupling::compute_porosity(const Particles& p, bool periodic, std::vector<double>& solid_volume,
                                 std::vector<double>& porosity) const {
+  porosity_of(p.size(), p.x.data(), p.y.data(), periodic, solid_volume, porosity);
+}
+
+void Coupling::porosity_ahead(const Particles& p, bool periodic, double ahead, double length, double width,
+                              std::vector<double>& porosity) {
+  const std::size_t n = p.size();
+  x_ahead_.resize(n);
+  y_ahead_.resize(n);
+  // The largest position below a bound, so that a centre moved onto it
+  // stays in the last cell.
+  const double x_top = std::nextafter(length, 0.0), y_top = std::nextafter(width, 0.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    double x = p.x[k] + p.vx[k] * ahead;
+    if (periodic) x -= length * std::floor(x / length);
+    x_ahead_[k] = std::clamp(x, 0.0, x_top);
+    y_ahead_[k] = std::clamp(p.y[k] + p.vy[k] * ahead, 0.0, y_top);
+  }
+  porosity_of(n, x_ahead_.data(), y_ahead_.data(), periodic, solid_ahead_, porosity);
+}
+
+void Coupling::porosity_of(std::size_t n, const double* x, const double* y, bool periodic,
+                           std::vector<double>& solid_volume, std::vector<double>& porosity) const {
   solid_volume.assign(static_cast<std::size_t>(grid_.nx) * grid_.ny, 0.0);
   porosity.resize(solid_volume.size());
   CellShares shares;
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    porosity_cells_(grid_, p.x[k], p.y[k], periodic, shares);
+  for (std::size_t k = 0; k < n; ++k) {
+    porosity_cells_(grid_, x[k], y[k], periodic, shares);
     const double per_weight = params_.particle_volume / shares.total;  // one division a particle
     for (int n = 0; n < shares.count; ++n) solid_volume[shares.cell[n]] += per_weight * shares.weight[n];
   }
@@ -172,7 +194,7 @@ void Coupling::apply_drag(Particles& p) {
   });
 }
 
-void Coupling::feed_gas(const Particles& p, GasSolver& gas) const {
+void Coupling::feed_gas(const Particles& p, GasSolver& gas, double ahead, double length, double width) {
   std::fill(gas.drag_x.begin(), gas.drag_x.end(), 0.0);
   std::fill(gas.drag_y.begin(), gas.drag_y.end(), 0.0);
   std::fill(gas.drag_coefficient.begin(), gas.drag_coefficient.end(), 0.0);
@@ -208,7 +230,10 @@ void Coupling::feed_gas(const Particles& p, GasSolver& gas) const {
       lift_of(p, static_cast<long>(k), fx, fy, torque);
       exchange(k, fx, fy, 0.0);
     }
-  gas.porosity = porosity_;
+  if (params_.porosity_time == PorosityTime::end)
+    porosity_ahead(p, periodic_, ahead, length, width, gas.porosity);
+  else
+    gas.porosity = porosity_;
 }
 
 }  // namespace pneumap

@@ -58,6 +58,24 @@ inline constexpr NameTable<DragExchange, 2> drag_exchange_names = {{
     {"kernel", DragExchange::kernel},
 }};
 
+// Which moment's porosity a gas step takes as its new one (gas.porosity_time;
+// engine/simulation.cpp, fluid_step). A gas step runs from t_n to t_n+1
+// implicitly: its momentum and continuity (eqs. 16-17) are those of t_n+1.
+//   start: the particles' porosity at t_n, the moment the step is taken
+//     (eq. 19 at the moment of the exchange): the gas then sees the solid
+//     one fluid step late, in its continuity's d(eps)/dt as in its
+//     momentum.
+//   end: the porosity of the particles moved on to t_n+1 along their
+//     present velocities, x + v fluid_dt: the solid where the gas step's
+//     end finds it, to O(fluid_dt^2). The drag law still sees the
+//     porosity at t_n, where the particles are.
+enum class PorosityTime { start, end };
+
+inline constexpr NameTable<PorosityTime, 2> porosity_time_names = {{
+    {"start", PorosityTime::start},
+    {"end", PorosityTime::end},
+}};
+
 // The cells one particle contributes to, and their weights.
 struct CellShares {
   static constexpr int max_cells = 16;  // room for a 4 x 4 stencil

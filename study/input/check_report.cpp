@@ -104,6 +104,7 @@ std::string check_report(const std::string& path, const SceneParams& s) {
     line("drag law", std::string(name_of(drag_law_names, s.gas.drag)));
     line("porosity kernel", std::string(name_of(porosity_kernel_names, s.gas.porosity)));
     line("drag exchange", std::string(name_of(drag_exchange_names, s.gas.drag_exchange)));
+    line("porosity the gas step takes", std::string(name_of(porosity_time_names, s.gas.porosity_time)));
   }
   return out;
 }

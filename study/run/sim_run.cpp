@@ -104,6 +104,7 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
     j.field("drag", std::string(c->drag_law_name()));
     j.field("porosity", std::string(c->porosity_kernel_name()));
     j.field("drag_exchange", std::string(name_of(drag_exchange_names, s.gas.drag_exchange)));
+    j.field("porosity_time", std::string(name_of(porosity_time_names, s.gas.porosity_time)));
     j.field("porosity_3d", std::string(name_of(porosity_3d_names, s.gas.porosity_3d)));
     j.field("gas_algorithm", std::string(name_of(gas_algorithm_names, s.gas.algorithm)));
     j.field("gas_time_scheme", std::string(name_of(gas_time_scheme_names, s.gas.time_scheme)));
