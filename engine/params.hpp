@@ -98,7 +98,13 @@ struct GasParams {
   // 0.0625 (studies/convergence-gas-step-*.yaml).
   PorosityKernel porosity = PorosityKernel::smooth;     // engine/coupling/porosity_kernel.hpp
   DragExchange drag_exchange = DragExchange::cell;      // engine/coupling/porosity_kernel.hpp
-  PorosityTime porosity_time = PorosityTime::start;     // engine/coupling/porosity_kernel.hpp
+  // gas.porosity_time: end, the particles moved on by v fluid_dt. At the
+  // defaults (CFL 0.5, one pass) it takes the vertical plug's gap to the
+  // tightly coupled step from -2.7 to -0.7 % in solids velocity and from
+  // -6.1 to -1.9 % in pressure drop, and keeps the 30 m/s and 10 m/s
+  // cases within issue 29's tolerances (studies/stationary-porosity-end-*.yaml,
+  // README's gas-step section).
+  PorosityTime porosity_time = PorosityTime::end;
   Porosity3d porosity_3d = Porosity3d::slab;            // engine/coupling/porosity_3d.hpp
   bool pressure_gradient_force = false;
   // Beyond the paper (engine/coupling/lift.hpp): gas.lift's Magnus and

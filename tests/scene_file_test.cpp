@@ -89,8 +89,8 @@ TEST_F(SceneFile, GasBlockGivesGasDefaultsAndKeepsClosedUntilGas) {
   EXPECT_EQ(s.gas.porosity, PorosityKernel::smooth);
   EXPECT_FALSE(s.gas.pressure_gradient_force);
   EXPECT_EQ(s.gas.outer_correctors, 1);  // one PISO pass a step
-  EXPECT_EQ(s.gas.porosity_time, PorosityTime::start);
-  EXPECT_EQ(load(std::string(minimal) + "gas:\n  porosity_time: end\n").gas.porosity_time, PorosityTime::end);
+  EXPECT_EQ(s.gas.porosity_time, PorosityTime::end);
+  EXPECT_EQ(load(std::string(minimal) + "gas:\n  porosity_time: start\n").gas.porosity_time, PorosityTime::start);
   EXPECT_EQ(load(std::string(minimal) + "gas:\n  outer_correctors: auto\n").gas.outer_correctors, 0);
   EXPECT_EQ(load(std::string(minimal) + "gas:\n  outer_correctors: 2\n").gas.outer_correctors, 2);
   EXPECT_EQ(s.pipe.ends, Ends::closed_until_gas);
