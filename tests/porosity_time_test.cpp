@@ -13,6 +13,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "cli_support.hpp"
 #include "coupling_fixture.hpp"
 #include "engine/coupling/coupling.hpp"
 #include "engine/simulation.hpp"
@@ -123,6 +124,30 @@ output: {every: 0.01, frames: false}
       EXPECT_LT(worst, 1e-6);
     else
       EXPECT_GT(worst, 1e-3);
+  }
+}
+
+// The key reaches the run and is said: `check` prints the choice, and
+// summary.json's models name it; the default is end.
+TEST(PorosityTime, SceneKeyIsPrintedAndReported) {
+  test::TempDir dir;
+  const std::string base = "pipe:\n  orientation: horizontal\n  length: 0.2\nparticles:\n  count: 10\ntime:\n"
+                           "  duration: 0.001\noutput:\n  every: 0.001\ngas:\n  velocity: 5\n  start: 0\n";
+  for (const char* when : {"", "start", "end"}) {
+    SCOPED_TRACE(when);
+    const std::string name = std::string("scene-") + (*when ? when : "default");
+    const std::string scene =
+        dir.write(name + ".yaml", base + (*when ? std::string("  porosity_time: ") + when + "\n" : std::string()));
+    const std::string expected = *when ? when : "end";
+    const test::Result check = dir.run("check " + test::shell_quote(scene));
+    ASSERT_EQ(check.code, 0) << check.err;
+    EXPECT_TRUE(test::contains(check.out, "porosity the gas step takes: " + expected + "\n")) << check.out;
+    const test::Result sim = dir.run("sim " + test::shell_quote(scene) + " --out out-" + name);
+    ASSERT_EQ(sim.code, 0) << sim.err;
+    const test::Json summary = test::JsonParser(test::read_text(dir / ("out-" + name + "/summary.json"))).parse();
+    const test::Json* reported = summary.get("models")->get("porosity_time");
+    ASSERT_NE(reported, nullptr);
+    EXPECT_EQ(reported->string, expected);
   }
 }
 
