@@ -101,9 +101,11 @@ struct GasParams {
   // gas.porosity_time: end, the particles moved on by v fluid_dt. At the
   // defaults (CFL 0.5, one pass) it takes the vertical plug's gap to the
   // tightly coupled step from -2.7 to -0.7 % in solids velocity and from
-  // -6.1 to -1.9 % in pressure drop, and keeps the 30 m/s and 10 m/s
-  // cases within issue 29's tolerances (studies/stationary-porosity-end-*.yaml,
-  // README's gas-step section).
+  // -6.1 to -1.9 % in pressure drop, and keeps the 30 m/s cases within
+  // issue 29's suspension and velocity tolerances and the 10 m/s case
+  // within its seeds' spread (studies/stationary-porosity-end-*.yaml,
+  // README's gas-step section; the 30 m/s pressure gradients are not yet
+  // within its 1 %).
   PorosityTime porosity_time = PorosityTime::end;
   Porosity3d porosity_3d = Porosity3d::slab;            // engine/coupling/porosity_3d.hpp
   bool pressure_gradient_force = false;
@@ -126,8 +128,9 @@ struct GasParams {
   // (GasSettings::outer_correctors). 1, Issa's non-iterative PISO: in the
   // stationary windows of the reference cases at the CFL default 0.5 it
   // keeps every statistic within the seeds' spread of the iterated step
-  // and the 30 m/s cases within issue 29's tolerances of the tightly
-  // coupled step, for 0.77-0.85 of the iterated step's run time
+  // and the 30 m/s cases within issue 29's suspension and velocity
+  // tolerances of the tightly coupled step, for 0.77-0.84 of the iterated
+  // step's run time
   // (studies/stationary-one-pass-*.yaml, README's gas-step section).
   int outer_correctors = 1;
   // The pressure-velocity coupling of an outer iteration (gas_solver.hpp).
