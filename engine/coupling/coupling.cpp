@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace pneumap {
 
@@ -230,8 +231,11 @@ void Coupling::feed_gas(const Particles& p, GasSolver& gas, double ahead, double
       lift_of(p, static_cast<long>(k), fx, fy, torque);
       exchange(k, fx, fy, 0.0);
     }
-  if (params_.porosity_time == PorosityTime::end)
+  if (params_.porosity_time == PorosityTime::end) {
+    if (!(length > 0 && width > 0))
+      throw std::invalid_argument("Coupling::feed_gas: gas.porosity_time end needs the pipe's length and width");
     porosity_ahead(p, periodic_, ahead, length, width, gas.porosity);
+  }
   else
     gas.porosity = porosity_;
 }
