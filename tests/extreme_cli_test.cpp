@@ -213,15 +213,17 @@ TEST(Extreme, GasStepThatDivergesStopsWithFiniteFigures) {
   run_cfl_10_start(dir, "simple", "non-finite gas");
 }
 
-// Under PISO (the default) the step converges, to a flow far beyond the
-// CFL the first-order time step can carry: stopped as unstable for that.
-// So is the default's single pass, iterated or not under either algorithm.
+// Under PISO (the default), each step iterated, the step converges, to a
+// flow far beyond the CFL the first-order time step can carry: stopped as
+// unstable for that.
 TEST(Extreme, GasStepFarAboveItsCflStopsUnderPiso) {
   TempDir dir;
   const Outcome o = run_cfl_10_start(dir, "piso", "fluid CFL");
   EXPECT_GT(stability_number(o.summary, "max_cfl"), 2.0);
 }
 
+// One pass a step (the default), under either algorithm: stopped for the
+// CFL as well, with finite figures.
 TEST(Extreme, GasStepOfOnePassFarAboveItsCflStops) {
   for (const char* algorithm : {"piso", "simple"}) {
     SCOPED_TRACE(algorithm);
