@@ -278,7 +278,7 @@ void Simulation::fluid_step() {
   const double fluid_dt = static_cast<double>(fluid_substeps_) * dt_;
   coupling_->update_porosity(p_, periodic_);
   coupling_->prepare_drag(p_, *gas_);
-  coupling_->feed_gas(p_, *gas_, fluid_dt, scene_.pipe.length, scene_.pipe.diameter);
+  coupling_->feed_gas(p_, *gas_, fluid_dt);
   gas_->set_inlet_fraction(inlet_fraction_at(time() + fluid_dt));  // at the step's end (implicit Euler)
   const GasStepReport r = gas_->step(fluid_dt);
   gas_speed_before_ = gas_speed_;

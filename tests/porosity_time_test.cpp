@@ -70,7 +70,7 @@ TEST(PorosityTime, EndGivesTheGasTheParticlesMovedOnByTheStep) {
     gas.start_uniform();
     c.update_porosity(p, true);
     c.prepare_drag(p, gas);
-    c.feed_gas(p, gas, ahead, L, W);
+    c.feed_gas(p, gas, ahead);
     std::vector<double> solid_now, eps_now, solid_moved, eps_moved;
     c.compute_porosity(p, true, solid_now, eps_now);
     c.compute_porosity(q, true, solid_moved, eps_moved);

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 namespace pneumap {
 
@@ -25,13 +24,13 @@ void Coupling::compute_porosity(const Particles& p, bool periodic, std::vector<d
   porosity_of(p.size(), p.x.data(), p.y.data(), periodic, solid_volume, porosity);
 }
 
-void Coupling::porosity_ahead(const Particles& p, bool periodic, double ahead, double length, double width,
-                              std::vector<double>& porosity) {
+void Coupling::porosity_ahead(const Particles& p, bool periodic, double ahead, std::vector<double>& porosity) {
   const std::size_t n = p.size();
   x_ahead_.resize(n);
   y_ahead_.resize(n);
-  // The largest position below a bound, so that a centre moved onto it
-  // stays in the last cell.
+  // The grid spans the pipe (gas_grid_of). The largest position below a
+  // bound, so that a centre moved onto it stays in the last cell.
+  const double length = grid_.nx * grid_.h, width = grid_.ny * grid_.h;
   const double x_top = std::nextafter(length, 0.0), y_top = std::nextafter(width, 0.0);
   for (std::size_t k = 0; k < n; ++k) {
     double x = p.x[k] + p.vx[k] * ahead;
@@ -42,12 +41,12 @@ void Coupling::porosity_ahead(const Particles& p, bool periodic, double ahead, d
   porosity_of(n, x_ahead_.data(), y_ahead_.data(), periodic, solid_ahead_, porosity);
 }
 
-void Coupling::porosity_of(std::size_t n, const double* x, const double* y, bool periodic,
+void Coupling::porosity_of(std::size_t count, const double* x, const double* y, bool periodic,
                            std::vector<double>& solid_volume, std::vector<double>& porosity) const {
   solid_volume.assign(static_cast<std::size_t>(grid_.nx) * grid_.ny, 0.0);
   porosity.resize(solid_volume.size());
   CellShares shares;
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = 0; k < count; ++k) {
     porosity_cells_(grid_, x[k], y[k], periodic, shares);
     const double per_weight = params_.particle_volume / shares.total;  // one division a particle
     for (int n = 0; n < shares.count; ++n) solid_volume[shares.cell[n]] += per_weight * shares.weight[n];
@@ -195,7 +194,7 @@ void Coupling::apply_drag(Particles& p) {
   });
 }
 
-void Coupling::feed_gas(const Particles& p, GasSolver& gas, double ahead, double length, double width) {
+void Coupling::feed_gas(const Particles& p, GasSolver& gas, double ahead) {
   std::fill(gas.drag_x.begin(), gas.drag_x.end(), 0.0);
   std::fill(gas.drag_y.begin(), gas.drag_y.end(), 0.0);
   std::fill(gas.drag_coefficient.begin(), gas.drag_coefficient.end(), 0.0);
@@ -231,11 +230,8 @@ void Coupling::feed_gas(const Particles& p, GasSolver& gas, double ahead, double
       lift_of(p, static_cast<long>(k), fx, fy, torque);
       exchange(k, fx, fy, 0.0);
     }
-  if (params_.porosity_time == PorosityTime::end) {
-    if (!(length > 0 && width > 0))
-      throw std::invalid_argument("Coupling::feed_gas: gas.porosity_time end needs the pipe's length and width");
-    porosity_ahead(p, periodic_, ahead, length, width, gas.porosity);
-  }
+  if (params_.porosity_time == PorosityTime::end)
+    porosity_ahead(p, periodic_, ahead, gas.porosity);
   else
     gas.porosity = porosity_;
 }

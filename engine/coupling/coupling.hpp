@@ -73,19 +73,17 @@ class Coupling {
                         std::vector<double>& porosity) const;
   // The porosity of the particles moved on by `ahead` seconds along their
   // present velocities (x + v ahead; across a periodic end, wrapped; kept
-  // inside a pipe of `length` x `width` otherwise): what gas.porosity_time:
-  // end gives the gas. The particles themselves do not move.
-  void porosity_ahead(const Particles& p, bool periodic, double ahead, double length, double width,
-                      std::vector<double>& porosity);
+  // inside the pipe, which the grid spans, otherwise): what
+  // gas.porosity_time: end gives the gas. The particles do not move.
+  void porosity_ahead(const Particles& p, bool periodic, double ahead, std::vector<double>& porosity);
   // Before a gas step: each particle's porosity, the gas velocity at its
   // centre and beta from the present slip (Particles::gas_*).
   void prepare_drag(Particles& p, const GasSolver& gas);
   // Eq. (18) into gas.drag_x / drag_y / drag_coefficient, and the porosity
   // into gas.porosity: the last update_porosity's, or with
   // gas.porosity_time: end that of the particles `ahead` seconds on (the
-  // fluid step about to be taken) in a pipe of `length` x `width`.
-  void feed_gas(const Particles& p, GasSolver& gas, double ahead = 0.0, double length = 0.0,
-                double width = 0.0);
+  // fluid step about to be taken).
+  void feed_gas(const Particles& p, GasSolver& gas, double ahead = 0.0);
   // After the gas step: the new gas velocity at each particle (beta kept),
   // the pressure-gradient force, and with lift the gas vorticity and the
   // lift coefficients.
@@ -126,8 +124,8 @@ class Coupling {
   std::vector<double> cell_gradient_x_, cell_gradient_y_;  // Pa/m, at cell centres
   std::vector<double> corner_vorticity_;                  // 1/s, (nx + 1) x (ny + 1)
   void corner_vorticity(const GasSolver& gas);
-  // Eq. (19) over the n centres (x[k], y[k]).
-  void porosity_of(std::size_t n, const double* x, const double* y, bool periodic, std::vector<double>& solid,
+  // Eq. (19) over the `count` centres (x[k], y[k]).
+  void porosity_of(std::size_t count, const double* x, const double* y, bool periodic, std::vector<double>& solid,
                    std::vector<double>& porosity) const;
   double vorticity_from_corners(double x, double y) const;
   // The lift forces and fluid torque of particle k at its present slip and spin.
