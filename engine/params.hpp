@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/coupling/drag_law.hpp"
+#include "engine/coupling/drag_reaction.hpp"
 #include "engine/coupling/lift.hpp"
 #include "engine/coupling/porosity_3d.hpp"
 #include "engine/coupling/porosity_kernel.hpp"
@@ -107,6 +108,8 @@ struct GasParams {
   // README's gas-step section; the 30 m/s pressure gradients are not yet
   // within its 1 %).
   PorosityTime porosity_time = PorosityTime::end;
+  // gas.drag_reaction (engine/coupling/drag_reaction.hpp).
+  DragReaction drag_reaction = DragReaction::conserved;
   Porosity3d porosity_3d = Porosity3d::slab;            // engine/coupling/porosity_3d.hpp
   bool pressure_gradient_force = false;
   // Beyond the paper (engine/coupling/lift.hpp): gas.lift's Magnus and

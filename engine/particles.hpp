@@ -61,6 +61,12 @@ struct Particles {
   // coefficient beta = |f_f|/|u - v|, the pressure-gradient force
   // (engine/coupling/coupling.hpp).
   std::vector<double> gas_ux, gas_uy, gas_porosity, gas_beta, pressure_fx, pressure_fy;
+  // The drag over the DEM sub-steps since the last fluid step, summed
+  // (Coupling::apply_drag), and what the gas took for the particle over
+  // that step per unit time (Coupling::record_gas_take) (N). At a fluid
+  // step the sums become what the gas still owes each particle
+  // (Coupling::settle_drag, gas.drag_reaction).
+  std::vector<double> drag_x_sum, drag_y_sum, drag_x_start, drag_y_start;
   // Scenes with lift or the fluid torque only (empty otherwise): the gas
   // vorticity at the centre (1/s) and the coefficients of
   // engine/coupling/lift.hpp, all sampled at the last fluid step.
@@ -100,14 +106,15 @@ struct Particles {
 
   // Every per-particle double array, for permuting together (the gas ones
   // are empty in scenes without gas).
-  std::array<std::vector<double>*, 47> arrays() {
+  std::array<std::vector<double>*, 51> arrays() {
     return {&x,  &y,  &vx, &vy, &omega, &fx, &fy, &torque, &rolling_torque, &sx, &sy, &somega, &ax_last, &ay_last,
             &alpha_last, &wall_history[0], &wall_history[1], &wall_history[2], &wall_history[3],
             &wall_normal_force[0], &wall_normal_force[1], &wall_normal_force[2], &wall_normal_force[3],
             &wall_tangential_force[0], &wall_tangential_force[1], &wall_tangential_force[2], &wall_tangential_force[3],
             &wall_inclination[0], &wall_inclination[1], &wall_anchor_x[0], &wall_anchor_x[1],
             &wall_anchor_y[0], &wall_anchor_y[1], &wall_anchor_overlap[0], &wall_anchor_overlap[1],
-            &wall_anchor_travel[0], &wall_anchor_travel[1], &gas_ux, &gas_uy, &gas_porosity, &gas_beta, &pressure_fx, &pressure_fy,
+            &wall_anchor_travel[0], &wall_anchor_travel[1], &gas_ux, &gas_uy, &gas_porosity, &gas_beta, &pressure_fx, &pressure_fy, &drag_x_sum,
+            &drag_y_sum, &drag_x_start, &drag_y_start,
             &gas_vorticity, &lift_magnus, &lift_saffman, &lift_torque};
   }
 
@@ -124,7 +131,8 @@ struct Particles {
   }
   bool is_gas_array(const std::vector<double>* a) const {
     return a == &gas_ux || a == &gas_uy || a == &gas_porosity || a == &gas_beta || a == &pressure_fx ||
-           a == &pressure_fy;
+           a == &pressure_fy || a == &drag_x_sum || a == &drag_y_sum || a == &drag_x_start ||
+           a == &drag_y_start;
   }
 
  public:

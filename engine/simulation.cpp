@@ -115,6 +115,7 @@ Simulation::Simulation(const SceneParams& scene, const std::vector<ParticleInit>
     cp.porosity = scene.gas.porosity;
     cp.drag_exchange = scene.gas.drag_exchange;
     cp.porosity_time = scene.gas.porosity_time;
+    cp.drag_reaction = scene.gas.drag_reaction;
     cp.lift = scene.gas.lift;
     cp.porosity_3d = scene.gas.porosity_3d;
     coupling_ = std::make_unique<Coupling>(grid, cp);
@@ -162,6 +163,8 @@ void Simulation::checkpoint(StateArchive& a) {
   a.io(g.min_fluid_dt), a.io(g.max_fluid_dt);
   a.io(g.window_from), a.io(g.window_pressure_drop_integral), a.io(g.window_pressure_drop_square_integral);
   a.io(g.window_time), a.io(g.window_wall_impulse), a.io(g.window_wall_time);
+  a.io(g.window_drag_to_particles), a.io(g.window_drag_over_porosity), a.io(g.window_drag_from_gas);
+  a.io(g.window_solids_momentum_start);
   p_.checkpoint(a);
   neighbours_.checkpoint(a);
   bool has_gas = gas_ != nullptr;
@@ -228,7 +231,11 @@ void Simulation::step() {
     if (steps_since_fluid_ >= fluid_substeps_) fluid_step();
     if (watch_.unstable) return;
     const auto t0 = std::chrono::steady_clock::now();
-    coupling_->apply_drag(p_);
+    if (time() >= gas_watch_.window_from - 0.5 * dt_ && gas_watch_.window_wall_time == 0) {  // the window's first DEM step
+      double py;
+      momentum(gas_watch_.window_solids_momentum_start, py);
+    }
+    coupling_->apply_drag(p_, steps_since_fluid_ == 0);
     ++steps_since_fluid_;
     gas_watch_.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
@@ -268,6 +275,16 @@ void Simulation::step() {
   }
 }
 
+double Simulation::steady_pressure_drop_window() const {
+  const GasWatch& g = gas_watch_;
+  if (!gas_ || g.window_wall_time <= 0) return 0.0;
+  double px, py;
+  momentum(px, py);
+  const double solids_force = (px - g.window_solids_momentum_start) / g.window_wall_time;  // N
+  const double area = gas_->grid().ny * gas_->grid().h * gas_->grid().thickness;
+  return g.window_pressure_drop_mean() - g.window_drag_weight(scene_.gas.pressure_gradient_force) * solids_force / area;
+}
+
 // One fluid step (every fluid_dt once the gas flows): the porosity and
 // the drag of this moment go to the gas (the porosity, with
 // gas.porosity_time: end, that of the step's end), the gas advances, and
@@ -276,6 +293,14 @@ void Simulation::fluid_step() {
   const auto t0 = std::chrono::steady_clock::now();
   if (scene_.time.fluid_dt_auto) fluid_substeps_ = adaptive_fluid_substeps();
   const double fluid_dt = static_cast<double>(fluid_substeps_) * dt_;
+  GasWatch& g = gas_watch_;
+  // The sub-steps since the last fluid step (none at the gas's start).
+  const long past_substeps = g.fluid_steps == 0 ? 0 : steps_since_fluid_;
+  const AxialDrag past = coupling_->settle_drag(p_, past_substeps, dt_, fluid_dt);
+  if (time() - static_cast<double>(past_substeps) * dt_ >= g.window_from - 0.5 * dt_) {
+    g.window_drag_to_particles += past.total;
+    g.window_drag_over_porosity += past.over_porosity;
+  }
   coupling_->update_porosity(p_, periodic_);
   coupling_->prepare_drag(p_, *gas_);
   coupling_->feed_gas(p_, *gas_, fluid_dt);
@@ -283,7 +308,6 @@ void Simulation::fluid_step() {
   const GasStepReport r = gas_->step(fluid_dt);
   gas_speed_before_ = gas_speed_;
   gas_speed_ = r.max_cfl * scene_.gas.cell / fluid_dt;
-  GasWatch& g = gas_watch_;
   g.min_fluid_dt = g.fluid_steps == 0 ? fluid_dt : std::min(g.min_fluid_dt, fluid_dt);
   g.max_fluid_dt = std::max(g.max_fluid_dt, fluid_dt);
   ++g.fluid_steps;
@@ -304,6 +328,7 @@ void Simulation::fluid_step() {
       g.window_pressure_drop_integral += drop * fluid_dt;
       g.window_pressure_drop_square_integral += drop * drop * fluid_dt;
       g.window_time += fluid_dt;
+      g.window_drag_from_gas += gas_->drag_given_x() * fluid_dt;
     }
   }
   const double inflow = gas_->inflow_rate();
@@ -323,6 +348,7 @@ void Simulation::fluid_step() {
                   scene_.time.fluid_dt_auto ? "time.fluid_cfl" : "time.fluid_dt (or use fluid_dt: auto)");
     mark_unstable(buf);
   }
+  coupling_->record_gas_take(p_, *gas_);
   coupling_->sample_gas(p_, *gas_, periodic_);
   steps_since_fluid_ = 0;
   g.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -71,6 +71,19 @@ struct GasWatch {
   // drop; without it eps dP/dx balances the drag, and the drop is larger).
   double window_wall_impulse = 0;  // N s
   double window_wall_time = 0;     // s
+  // The axial momentum the two phases exchange by drag over the window:
+  // what the particles received over the DEM steps (and the same with
+  // each particle's drag over the porosity its drag law sees), and what
+  // the gas gave over its fluid steps (GasSolver::drag_given_x). The two
+  // differ by what a fluid step's exchange leaves out: the particles'
+  // change of velocity over its sub-steps, the gas's sampling, and the
+  // inlet's half cell, whose drag no u equation takes (the inlet face's
+  // velocity is fixed).
+  double window_drag_to_particles = 0;      // N s
+  double window_drag_over_porosity = 0;     // N s
+  double window_drag_from_gas = 0;          // N s
+  // The solids' axial momentum at the window's first DEM step.
+  double window_solids_momentum_start = 0;  // kg m/s
 
   // The time means since gas.start (fluid steps of different lengths, with
   // fluid_dt: auto, weigh by their length).
@@ -86,6 +99,19 @@ struct GasWatch {
     return deviation(window_pressure_drop_integral, window_pressure_drop_square_integral, window_time);
   }
   double window_wall_force() const { return window_wall_time > 0 ? window_wall_impulse / window_wall_time : 0.0; }
+  // The share of the particles' drag the gas did not give (0 for an
+  // exchange that conserves momentum).
+  double window_drag_imbalance() const {
+    return window_drag_to_particles != 0 ? 1.0 - window_drag_from_gas / window_drag_to_particles : 0.0;
+  }
+  // The weight the drop gives a change of the drag on the solids: the
+  // drag-weighted mean of 1 / eps when the gas's momentum carries
+  // eps grad P (eq. 17), 1 when the particles take -V_p grad P themselves
+  // and the gas grad P.
+  double window_drag_weight(bool pressure_gradient_force) const {
+    if (pressure_gradient_force || window_drag_to_particles == 0) return 1.0;
+    return window_drag_over_porosity / window_drag_to_particles;
+  }
   static double deviation(double integral, double square_integral, double time) {
     if (time <= 0) return 0.0;
     const double mean = integral / time;
@@ -182,6 +208,14 @@ class Simulation {
   // The cell porosity (eq. 19) of the particles as they are now.
   std::vector<double> porosity_field() const;
   const GasWatch& gas_watch() const { return gas_watch_; }
+  // The window's mean pressure drop less what sped the solids up over it,
+  // w (P_end - P_start) / (T A): the solids' axial momentum change over the
+  // window's DEM steps over its duration and the cross-section, weighted
+  // as the drop weighs the drag (GasWatch::window_drag_weight). A steady
+  // flow's drop to the same expectation, without the swings of the whole
+  // solids' speed that dominate a short window's mean (README, "The gas
+  // step"). Pa; 0 before the window.
+  double steady_pressure_drop_window() const;
 
  private:
   void configure_ends(bool periodic);

@@ -44,13 +44,23 @@ struct BedFigures {
   double walls = 0;           // Pa, J_walls / (A T), the part the walls carry
   double gas_inertia = 0;     // Pa, (dM_gas + net momentum outflow) / (A T)
   double drag_over_eps = 0;   // Pa, <sum f_i / eps_i> / A
+  double drag = 0;            // Pa, <sum f_i> / A
   double weight_over_eps = 0; // Pa, <sum m g / eps_i> / A
+  // As summary.json gives them, over the same window: the window mean
+  // drop, the steady drop (less the solids' momentum change), the walls'
+  // stress and the drop's weight of the drag (GasWatch).
+  double window_drop = 0, steady_drop = 0, window_walls = 0, drag_weight = 0;
+  double particle_momentum = 0;  // Pa, dP_particles / (A T)
+  double drag_imbalance = 0;     // GasWatch::window_drag_imbalance
+  double inlet_share = 0;        // <drag in the first cell column> / <sum f_i>
+  double outlet_share = 0;       // <drag in the last cell column> / <sum f_i>
 };
 
 BedFigures fluidised_bed(bool pressure_gradient_force, double length = 1.0, double t0 = 0.2, double t1 = 0.5) {
   SceneParams s = vertical_bed_scene(length, 3.0, 1000, 1.05);
   s.gas.pressure_gradient_force = pressure_gradient_force;
   Simulation sim(s, s.particles.list);
+  sim.set_pressure_window(t0);
   const double d = s.particles.diameter, Vp = std::numbers::pi * d * d * d / 6;
   const double A = s.pipe.diameter * s.pipe.thickness, m = particle_mass(s.particles), g = 9.81;
   BedFigures f;
@@ -106,12 +116,23 @@ BedFigures fluidised_bed(bool pressure_gradient_force, double length = 1.0, doub
     f.drop += first + 0.5 * (first - second);
     outflow += momentum_outflow() * s.time.fluid_dt;
     const Particles& p = sim.particles();
-    double drag = 0, weight = 0;
+    double drag_over_eps = 0, drag = 0, weight = 0;
     for (std::size_t k = 0; k < p.size(); ++k) {
-      drag += p.gas_beta[k] * (p.gas_ux[k] - p.vx[k]) / p.gas_porosity[k];
+      drag_over_eps += p.gas_beta[k] * (p.gas_ux[k] - p.vx[k]) / p.gas_porosity[k];
+      drag += p.gas_beta[k] * (p.gas_ux[k] - p.vx[k]);
       weight += m * g / p.gas_porosity[k];
     }
-    f.drag_over_eps += drag / A;
+    f.drag_over_eps += drag_over_eps / A;
+    f.drag += drag / A;
+    double inlet = 0, outlet = 0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const int column = sim.coupling()->cell_of(p.x[k], p.y[k]) % grid.nx;
+      const double fk = p.gas_beta[k] * (p.gas_ux[k] - p.vx[k]);
+      if (column == 0) inlet += fk;
+      if (column == grid.nx - 1) outlet += fk;
+    }
+    f.inlet_share += inlet / A;
+    f.outlet_share += outlet / A;
     f.weight_over_eps += weight / A;
     ++samples;
   }
@@ -119,10 +140,20 @@ BedFigures fluidised_bed(bool pressure_gradient_force, double length = 1.0, doub
   sim.momentum(p1x, p1y);
   const double walls = sim.watch().wall_impulse[0] - j0;
   f.momentum = ((p1x - p0x) - walls) / (A * (t1 - t0));
+  f.particle_momentum = (p1x - p0x) / (A * (t1 - t0));
+  const GasWatch& w = sim.gas_watch();
+  f.window_drop = w.window_pressure_drop_mean();
+  f.steady_drop = sim.steady_pressure_drop_window();
+  f.window_walls = w.window_wall_force() / A;
+  f.drag_weight = w.window_drag_weight(pressure_gradient_force);
+  f.drag_imbalance = w.window_drag_imbalance();
   f.walls = walls / (A * (t1 - t0));
   f.gas_inertia = (gas_momentum() - m_gas0 + outflow) / (A * (t1 - t0));
   f.drop /= samples;
   f.drag_over_eps /= samples;
+  f.drag /= samples;
+  f.inlet_share /= samples * f.drag;
+  f.outlet_share /= samples * f.drag;
   f.weight_over_eps /= samples;
   return f;
 }
@@ -202,6 +233,63 @@ TEST(GasCoupled, FluidisedBedWithoutPressureForceCarriesDragOverPorosity) {
   EXPECT_NEAR(off.drop, off.drag_over_eps + off.gas_column, 0.03 * (off.drag_over_eps + off.gas_column));
   // and more than the weight: the paper's coupling reads porosity into the pressure
   EXPECT_GT(off.drop, 1.2 * (off.weight + off.gas_column + off.momentum));
+}
+
+// gas.pressure_drop_window_steady: the window's mean drop less what sped
+// the solids up over it. Over 0.2-0.5 s this bed is still settling from
+// the lift at start (its momentum term is hundreds of Pa), so the plain
+// mean misses the balance the steady drop keeps: with the pressure-
+// gradient force the drop weighs a change of the drag by 1, and
+// steady + walls = W/A + the gas column + the gas's inertia (the balance
+// of FluidisedBedPressureDropCarriesItsWeight less the particles'
+// momentum). 3 %, as there: the gas's inertia is sampled at fluid steps,
+// and summary.json's drop, read between the end cells' centres, misses
+// half a cell of the bed's own drop at the closed bottom (~2 % of W/A).
+TEST(GasCoupled, SteadyDropLeavesOutWhatAcceleratedTheSolids) {
+  const BedFigures on = fluidised_bed(true);
+  const double expected = on.weight + on.gas_column + on.gas_inertia;
+  std::printf("settling bed, 0.2-0.5 s: window drop %.1f Pa, particle momentum %.1f Pa; steady drop %.1f + walls "
+              "%.1f = %.1f Pa; W/A + gas column + gas inertia %.1f Pa\n",
+              on.window_drop, on.particle_momentum, on.steady_drop, on.window_walls,
+              on.steady_drop + on.window_walls, expected);
+  EXPECT_DOUBLE_EQ(on.drag_weight, 1.0);
+  EXPECT_GT(std::abs(on.particle_momentum), 0.2 * on.weight);  // a window where the term matters
+  EXPECT_NEAR(on.steady_drop + on.window_walls, expected, 0.03 * expected);
+  EXPECT_GT(std::abs(on.window_drop + on.window_walls - expected), 0.1 * expected);
+}
+
+// Without the force (eq. 17) the gas carries eps grad P, so a change of
+// the drag on the solids moves the drop by the drag-weighted mean of
+// 1 / eps (GasWatch::window_drag_weight), summed every DEM step; the
+// test's own sum of the same, sampled at fluid steps only, agrees to
+// 0.5 % (beta and the gas are held over a fluid step, only v moves), and
+// both lie between 1 and the bed's 1/eps at its packing (2.4).
+TEST(GasCoupled, DropWeighsTheDragByOneOverPorosityWithoutThePressureForce) {
+  const BedFigures off = fluidised_bed(false);
+  const double sampled = off.drag_over_eps / off.drag;
+  std::printf("fluidised bed, pressure-gradient force off: drag weight %.4f (sampled at fluid steps %.4f)\n",
+              off.drag_weight, sampled);
+  EXPECT_NEAR(off.drag_weight, sampled, 0.005 * sampled);
+  EXPECT_GT(off.drag_weight, 1.2);
+  EXPECT_LT(off.drag_weight, 2.5);
+}
+
+// gas.drag_imbalance_window: the share of the particles' drag the gas did
+// not give. Each cell's drag goes half to the u face on either side; the
+// inlet face's velocity is fixed, so the first column's western half is
+// given to the particles and taken from no gas, and the outlet face, whose
+// control volume reaches into a ghost cell mirroring the last, takes the
+// last column's half twice. So the imbalance is half the inlet column's
+// share of the drag less half the outlet's. The bed sits on the closed
+// bottom, in the inlet column. 0.5 % of the drag: what else a fluid step
+// leaves out (the particles' change of velocity over its sub-steps, the
+// gas's sampling of its own change), 0.1 % here.
+TEST(GasCoupled, DragExchangeBalancesButForTheEndHalfCells) {
+  const BedFigures on = fluidised_bed(true);
+  std::printf("fluidised bed: drag imbalance %.4f; inlet column %.4f, outlet column %.4f of the drag\n",
+              on.drag_imbalance, on.inlet_share, on.outlet_share);
+  EXPECT_GT(on.inlet_share, 0.01);  // a bed whose inlet half cell shows
+  EXPECT_NEAR(on.drag_imbalance, 0.5 * (on.inlet_share - on.outlet_share), 0.005);
 }
 
 }  // namespace

@@ -91,6 +91,8 @@ TEST_F(SceneFile, GasBlockGivesGasDefaultsAndKeepsClosedUntilGas) {
   EXPECT_EQ(s.gas.outer_correctors, 1);  // one PISO pass a step
   EXPECT_EQ(s.gas.porosity_time, PorosityTime::end);
   EXPECT_EQ(load(std::string(minimal) + "gas:\n  porosity_time: start\n").gas.porosity_time, PorosityTime::start);
+  EXPECT_EQ(s.gas.drag_reaction, DragReaction::conserved);
+  EXPECT_EQ(load(std::string(minimal) + "gas:\n  drag_reaction: start\n").gas.drag_reaction, DragReaction::start);
   EXPECT_EQ(load(std::string(minimal) + "gas:\n  outer_correctors: auto\n").gas.outer_correctors, 0);
   EXPECT_EQ(load(std::string(minimal) + "gas:\n  outer_correctors: 2\n").gas.outer_correctors, 2);
   EXPECT_EQ(s.pipe.ends, Ends::closed_until_gas);
@@ -228,6 +230,7 @@ TEST_F(SceneFile, OutOfRangeValuesAreRefused) {
       {"particles:\n  count: 10\ngas:\n  outer_correctors: 1.5\n", "gas.outer_correctors", 4},
       {"particles:\n  count: 10\ngas:\n  outer_correctors: some\n", "gas.outer_correctors", 4},
       {"particles:\n  count: 10\ngas:\n  porosity_time: later\n", "gas.porosity_time", 4},
+      {"particles:\n  count: 10\ngas:\n  drag_reaction: later\n", "gas.drag_reaction", 4},
       {"particles:\n  count: 10\n  density: .inf\n", "particles.density", 3},
       {"particles:\n  count: 10\n  density: .nan\n", "particles.density", 3},
       // A particle as wide as the pipe cannot move in it.

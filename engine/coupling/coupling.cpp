@@ -166,7 +166,7 @@ void Coupling::prepare_drag(Particles& p, const GasSolver& gas) {
   });
 }
 
-void Coupling::apply_drag(Particles& p) {
+void Coupling::apply_drag(Particles& p, bool first_substep) {
   const long n = static_cast<long>(p.size());
   const bool pressure = params_.pressure_gradient_force, lift = params_.lift.any();
   parallel_blocks(threads_, n, [&](long lo, long hi) {
@@ -175,6 +175,17 @@ void Coupling::apply_drag(Particles& p) {
       const double fy = p.gas_beta[k] * (p.gas_uy[k] - p.vy[k]);
       p.fx[k] += fx;
       p.fy[k] += fy;
+    }
+    if (first_substep) {
+      for (long k = lo; k < hi; ++k) {
+        p.drag_x_sum[k] = p.gas_beta[k] * (p.gas_ux[k] - p.vx[k]);
+        p.drag_y_sum[k] = p.gas_beta[k] * (p.gas_uy[k] - p.vy[k]);
+      }
+    } else {
+      for (long k = lo; k < hi; ++k) {
+        p.drag_x_sum[k] += p.gas_beta[k] * (p.gas_ux[k] - p.vx[k]);
+        p.drag_y_sum[k] += p.gas_beta[k] * (p.gas_uy[k] - p.vy[k]);
+      }
     }
     if (pressure) {
       for (long k = lo; k < hi; ++k) {
@@ -192,6 +203,40 @@ void Coupling::apply_drag(Particles& p) {
       }
     }
   });
+}
+
+void Coupling::record_gas_take(Particles& p, const GasSolver& gas) const {
+  CellShares shares;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    exchange_cells(p, static_cast<long>(k), shares);
+    double du = 0, dv = 0;
+    for (int n = 0; n < shares.count; ++n) {
+      double dun, dvn;
+      gas.cell_change(shares.cell[n], dun, dvn);
+      du += shares.weight[n] * dun;
+      dv += shares.weight[n] * dvn;
+    }
+    // gas_ux, gas_uy: still the sample before the step (prepare_drag)
+    p.drag_x_start[k] = p.gas_beta[k] * (p.gas_ux[k] - p.vx[k] + du / shares.total);
+    p.drag_y_start[k] = p.gas_beta[k] * (p.gas_uy[k] - p.vy[k] + dv / shares.total);
+  }
+}
+
+AxialDrag Coupling::settle_drag(Particles& p, long substeps, double dt, double fluid_dt) const {
+  AxialDrag sum;
+  if (substeps == 0) return sum;  // the gas's first step: nothing felt, nothing sampled yet
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    sum.total += p.drag_x_sum[k] * dt;
+    sum.over_porosity += p.drag_x_sum[k] * dt / p.gas_porosity[k];
+  }
+  if (params_.drag_reaction == DragReaction::conserved) {
+    const double n = static_cast<double>(substeps), per_step = dt / fluid_dt;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      p.drag_x_sum[k] = (p.drag_x_sum[k] - n * p.drag_x_start[k]) * per_step;
+      p.drag_y_sum[k] = (p.drag_y_sum[k] - n * p.drag_y_start[k]) * per_step;
+    }
+  }
+  return sum;
 }
 
 void Coupling::feed_gas(const Particles& p, GasSolver& gas, double ahead) {
@@ -219,8 +264,15 @@ void Coupling::feed_gas(const Particles& p, GasSolver& gas, double ahead) {
       gas.drag_coefficient[c] += beta * w;
     }
   };
-  for (std::size_t k = 0; k < p.size(); ++k)
-    exchange(k, p.gas_beta[k] * (p.gas_ux[k] - p.vx[k]), p.gas_beta[k] * (p.gas_uy[k] - p.vy[k]), p.gas_beta[k]);
+  const bool owed = params_.drag_reaction == DragReaction::conserved;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    double fx = p.gas_beta[k] * (p.gas_ux[k] - p.vx[k]), fy = p.gas_beta[k] * (p.gas_uy[k] - p.vy[k]);
+    if (owed) {  // what the last step's sub-steps gave beyond what the gas took
+      fx += p.drag_x_sum[k];
+      fy += p.drag_y_sum[k];
+    }
+    exchange(k, fx, fy, p.gas_beta[k]);
+  }
   // The lift forces' reaction, explicit (the fluid torque's is left out:
   // the gas carries no angular momentum of its own here), after all the
   // drag: the same sums in the same order as before the exchange choice.

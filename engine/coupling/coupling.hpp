@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "engine/coupling/drag_law.hpp"
+#include "engine/coupling/drag_reaction.hpp"
 #include "engine/coupling/lift.hpp"
 #include "engine/coupling/porosity_3d.hpp"
 #include "engine/coupling/porosity_kernel.hpp"
@@ -56,8 +57,14 @@ struct CouplingParams {
   PorosityKernel porosity = PorosityKernel::paper_3x3;
   DragExchange drag_exchange = DragExchange::cell;
   PorosityTime porosity_time = PorosityTime::start;
+  DragReaction drag_reaction = DragReaction::start;
   LiftModels lift;  // engine/coupling/lift.hpp; none: no such work at all
   Porosity3d porosity_3d = Porosity3d::slab;
+};
+
+struct AxialDrag {
+  double total = 0;          // N s
+  double over_porosity = 0;  // N s
 };
 
 class Coupling {
@@ -90,7 +97,24 @@ class Coupling {
   void sample_gas(Particles& p, const GasSolver& gas, bool periodic);
   // The drag stage of a DEM step: adds beta (u - v) (and -V_p grad P, the
   // lift forces and the fluid torque) to the particle forces.
-  void apply_drag(Particles& p);
+  // After the gas step, before sample_gas: what the gas took for each
+  // particle over the step, per unit time, into drag_x_start and
+  // drag_y_start: beta (u_sampled - v) + beta du, du the change of the
+  // gas its exchange cells' sources met (GasSolver::cell_change), the
+  // cells' mean. (The end columns' and the wall rows' outer half cells
+  // give no face their share: gas.drag_imbalance_window.)
+  void record_gas_take(Particles& p, const GasSolver& gas) const;
+  // Each particle's drag also goes into its drag sums (the first
+  // sub-step after a fluid step starts them).
+  void apply_drag(Particles& p, bool first_substep = false);
+  // At a fluid step, before the new sampling: the sums over the particles
+  // of the axial drag of the sub-steps since the last one (N s), and of
+  // each over the porosity its drag law saw, in the particles' order (the
+  // same figures for any number of threads). With gas.drag_reaction:
+  // conserved each particle's sums then become the force the gas still
+  // owes it over the next step of length fluid_dt, sum (f - f_0) dt /
+  // fluid_dt, which feed_gas adds (engine/coupling/drag_reaction.hpp).
+  AxialDrag settle_drag(Particles& p, long substeps, double dt, double fluid_dt) const;
 
   // The per-particle loops (prepare_drag, sample_gas, apply_drag) on n
   // OpenMP threads; the scatters into cells stay on one, in order.

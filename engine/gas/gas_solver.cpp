@@ -1088,6 +1088,30 @@ double GasSolver::pressure_drop() const {
   return (first - last) / grid_.ny;
 }
 
+double GasSolver::drag_given_x() const {
+  const int nx = grid_.nx, su = nx + 1;
+  const bool pipe = settings_.boundary == GasBoundary::pipe;
+  const double vol = grid_.h * grid_.h * grid_.thickness;
+  double sum = 0;
+  for (int j = 0; j < grid_.ny; ++j) {
+    const double *K = drag_coefficient.data() + nx * j, *F = drag_x.data() + nx * j;
+    const int last = pipe ? nx : nx - 1;
+    for (int i = 1; i <= last; ++i) {
+      const int cw = i - 1, ce = i < nx ? i : cw;  // the outlet face's ghost cell mirrors the last
+      const int f = i + su * j;
+      sum += 0.5 * (F[cw] + F[ce]) + 0.5 * (K[cw] + K[ce]) * (u[f] - u_old_[f]);
+    }
+  }
+  return sum * vol;
+}
+
+void GasSolver::cell_change(int cell, double& du, double& dv) const {
+  const int i = cell % grid_.nx, j = cell / grid_.nx;
+  const int w = grid_.u_face(i, j), s = grid_.v_face(i, j);
+  du = 0.5 * ((u[w] - u_old_[w]) + (u[w + 1] - u_old_[w + 1]));
+  dv = 0.5 * ((v[s] - v_old_[s]) + (v[s + grid_.nx] - v_old_[s + grid_.nx]));
+}
+
 double GasSolver::inflow_rate() const {
   if (settings_.boundary != GasBoundary::pipe) return 0.0;
   double eps_sum = 0;

@@ -246,6 +246,14 @@ class GasSolver {
   // Mean pressure of the first cell column less that of the last (Pa): the
   // drop along the pipe between those cell centres.
   double pressure_drop() const;
+  // The axial drag the gas gave the particles over its last step (N):
+  // the u equations' drag source F + K (u - u_old) (prepare_momentum),
+  // summed over the faces' volumes. A fixed face (the inlet) takes none.
+  double drag_given_x() const;
+  // The change over the last step of the velocity a cell's drag source
+  // meets in the momentum equations: the mean of its two u faces' and of
+  // its two v faces' (a cell's source goes half to each; u_new - u_old).
+  void cell_change(int cell, double& du, double& dv) const;
 
   // Discrete continuity imbalance of eq. (16) of the last step, largest
   // over the cells, in kg/s, and the inflow rate rho eps U width thickness.

@@ -105,6 +105,7 @@ std::string check_report(const std::string& path, const SceneParams& s) {
     line("porosity kernel", std::string(name_of(porosity_kernel_names, s.gas.porosity)));
     line("drag exchange", std::string(name_of(drag_exchange_names, s.gas.drag_exchange)));
     line("porosity the gas step takes", std::string(name_of(porosity_time_names, s.gas.porosity_time)));
+    line("drag reaction the gas takes", std::string(name_of(drag_reaction_names, s.gas.drag_reaction)));
   }
   return out;
 }

@@ -27,7 +27,7 @@ const KeyList linear_only_keys = {"stiffness", "tangential_stiffness"};
 const KeyList hertz_only_keys = {"youngs_modulus", "poisson_ratio", "reference_speed"};
 const KeyList gas_keys = {"density", "viscosity", "velocity", "start", "ramp", "cell", "drag", "porosity", "porosity_3d", "lift", "fluid_torque",
                           "pressure_gradient_force", "tolerance", "max_iterations", "outer_correctors", "algorithm", "time_scheme",
-                          "convection", "drag_exchange", "porosity_time"};
+                          "convection", "drag_exchange", "porosity_time", "drag_reaction"};
 const KeyList time_keys = {"duration",   "dt",         "steps_per_collision", "run_above_critical_dt",
                             "fluid_dt",   "fluid_cfl",  "integrator",          "contact_onset",
                             "dashpot_velocity"};
@@ -184,6 +184,7 @@ void SceneReader::read_gas(const Section& gas, SceneParams& s) {
   read_choice(gas, "porosity", porosity_kernel_names, g.porosity);
   read_choice(gas, "drag_exchange", drag_exchange_names, g.drag_exchange);
   read_choice(gas, "porosity_time", porosity_time_names, g.porosity_time);
+  read_choice(gas, "drag_reaction", drag_reaction_names, g.drag_reaction);
   read_choice(gas, "porosity_3d", porosity_3d_names, g.porosity_3d);
   read(gas, "pressure_gradient_force", g.pressure_gradient_force);
   read(gas, "tolerance", g.tolerance, Range::positive);

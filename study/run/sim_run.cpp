@@ -105,6 +105,7 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
     j.field("porosity", std::string(c->porosity_kernel_name()));
     j.field("drag_exchange", std::string(name_of(drag_exchange_names, s.gas.drag_exchange)));
     j.field("porosity_time", std::string(name_of(porosity_time_names, s.gas.porosity_time)));
+    j.field("drag_reaction", std::string(name_of(drag_reaction_names, s.gas.drag_reaction)));
     j.field("porosity_3d", std::string(name_of(porosity_3d_names, s.gas.porosity_3d)));
     j.field("gas_algorithm", std::string(name_of(gas_algorithm_names, s.gas.algorithm)));
     j.field("gas_time_scheme", std::string(name_of(gas_time_scheme_names, s.gas.time_scheme)));
@@ -170,8 +171,10 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
     else j.null_field("pressure_noise_ratio");
     j.field("pressure_window_start", g.window_from);
     j.field("pressure_drop_window_mean", g.window_pressure_drop_mean());
+    j.field("pressure_drop_window_steady", sim.steady_pressure_drop_window());
     j.field("pressure_noise_window", g.window_pressure_noise());
     j.field("wall_stress_window", wall_stress_window(s, sim));
+    j.field("drag_imbalance_window", sim.gas_watch().window_drag_imbalance());
     j.end_object();
   }
   j.field("neighbour_rebuilds", sim.neighbour_rebuilds());
@@ -448,8 +451,10 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
     if (const double mean = sim.gas_watch().pressure_drop_mean(); mean != 0)
       r.metrics.push_back({"pressure_noise_ratio", sim.gas_watch().pressure_noise() / std::abs(mean)});
     r.metrics.push_back({"pressure_drop_window_mean", sim.gas_watch().window_pressure_drop_mean()});
+    r.metrics.push_back({"pressure_drop_window_steady", sim.steady_pressure_drop_window()});
     r.metrics.push_back({"pressure_noise_window", sim.gas_watch().window_pressure_noise()});
     r.metrics.push_back({"wall_stress_window", wall_stress_window(s, sim)});
+    r.metrics.push_back({"drag_imbalance_window", sim.gas_watch().window_drag_imbalance()});
   }
   return r;
 }
