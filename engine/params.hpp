@@ -108,7 +108,10 @@ struct GasParams {
   // README's gas-step section; the 30 m/s pressure gradients are not yet
   // within its 1 %).
   PorosityTime porosity_time = PorosityTime::end;
-  // gas.drag_reaction (engine/coupling/drag_reaction.hpp).
+  // gas.drag_reaction (engine/coupling/drag_reaction.hpp). conserved: at
+  // the defaults it takes the 30 m/s steady pressure drops from +2.8 and
+  // +2.4 % of the tightly coupled step's to +1.8 and +1.4 %
+  // (studies/steady-drop-*.yaml, README's gas-step section).
   DragReaction drag_reaction = DragReaction::conserved;
   Porosity3d porosity_3d = Porosity3d::slab;            // engine/coupling/porosity_3d.hpp
   bool pressure_gradient_force = false;
