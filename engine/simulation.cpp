@@ -164,7 +164,7 @@ void Simulation::checkpoint(StateArchive& a) {
   a.io(g.window_from), a.io(g.window_pressure_drop_integral), a.io(g.window_pressure_drop_square_integral);
   a.io(g.window_time), a.io(g.window_wall_impulse), a.io(g.window_wall_time);
   a.io(g.window_drag_to_particles), a.io(g.window_drag_over_porosity), a.io(g.window_drag_from_gas);
-  a.io(g.window_solids_momentum_start);
+  a.io(g.window_solids_momentum_start), a.io(g.window_interior_drop_integral), a.io(g.interior_length);
   p_.checkpoint(a);
   neighbours_.checkpoint(a);
   bool has_gas = gas_ != nullptr;
@@ -285,6 +285,12 @@ double Simulation::steady_pressure_drop_window() const {
   return g.window_pressure_drop_mean() - g.window_drag_weight(scene_.gas.pressure_gradient_force) * solids_force / area;
 }
 
+double Simulation::interior_pressure_gradient_window() const {
+  const GasWatch& g = gas_watch_;
+  if (!gas_ || g.window_time <= 0 || g.interior_length <= 0) return 0.0;
+  return g.window_interior_drop_integral / g.window_time / g.interior_length;
+}
+
 // One fluid step (every fluid_dt once the gas flows): the porosity and
 // the drag of this moment go to the gas (the porosity, with
 // gas.porosity_time: end, that of the step's end), the gas advances, and
@@ -329,6 +335,9 @@ void Simulation::fluid_step() {
       g.window_pressure_drop_square_integral += drop * drop * fluid_dt;
       g.window_time += fluid_dt;
       g.window_drag_from_gas += gas_->drag_given_x() * fluid_dt;
+      const int nx = gas_->grid().nx, from = nx / 4, to = (3 * nx) / 4;
+      g.window_interior_drop_integral += gas_->pressure_drop(from, to) * fluid_dt;
+      g.interior_length = (to - from) * gas_->grid().h;
     }
   }
   const double inflow = gas_->inflow_rate();

@@ -84,6 +84,11 @@ struct GasWatch {
   double window_drag_from_gas = 0;          // N s
   // The solids' axial momentum at the window's first DEM step.
   double window_solids_momentum_start = 0;  // kg m/s
+  // The drop between the centres of the cell columns nearest a quarter
+  // and three quarters of the pipe, away from its inlet's and outlet's
+  // cells, over the window (Pa s), and their distance (m).
+  double window_interior_drop_integral = 0;  // Pa s
+  double interior_length = 0;                // m
 
   // The time means since gas.start (fluid steps of different lengths, with
   // fluid_dt: auto, weigh by their length).
@@ -216,6 +221,9 @@ class Simulation {
   // solids' speed that dominate a short window's mean (README, "The gas
   // step"). Pa; 0 before the window.
   double steady_pressure_drop_window() const;
+  // The pressure gradient of the pipe's middle half over the window
+  // (GasWatch::window_interior_drop_integral), Pa/m; 0 before the window.
+  double interior_pressure_gradient_window() const;
 
  private:
   void configure_ends(bool periodic);

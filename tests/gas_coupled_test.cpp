@@ -222,6 +222,15 @@ TEST(GasCoupled, RestingBedsWallsCarryWhatTheGasDoesNot) {
   EXPECT_NEAR(w.window_wall_time, 0.3, 2 * sim.dt());
   EXPECT_GT(walls, 0.9 * weight);  // the gas at 0.05 m/s carries a few per cent
   EXPECT_NEAR(drop + walls, weight + gas_column, 0.01 * weight);
+  // The pipe's middle half (0.125-0.375 m) lies above the bed (4 cm):
+  // its gradient is the gas column's rho g alone, 11.8 Pa/m (the viscous
+  // wall shear, 12 mu U / D^2 = 0.007 Pa/m, and the solid-free column's
+  // inertia at rest are below 0.1 %; 0.5 % asserted), where the whole
+  // pipe's mean gradient is about 460 Pa/m.
+  const double rho_g = s.gas.density * g;
+  std::printf("resting bed: middle half's gradient %.4f Pa/m against rho g %.4f Pa/m\n",
+              sim.interior_pressure_gradient_window(), rho_g);
+  EXPECT_NEAR(sim.interior_pressure_gradient_window(), rho_g, 0.005 * rho_g);
 }
 
 TEST(GasCoupled, FluidisedBedWithoutPressureForceCarriesDragOverPorosity) {

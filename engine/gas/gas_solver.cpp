@@ -1079,11 +1079,13 @@ long GasSolver::factorisations() const { return work_->factorisations; }
 long GasSolver::unextrapolated_starts() const { return work_->unextrapolated_starts; }
 long GasSolver::predicted_starts() const { return work_->predicted_starts; }
 
-double GasSolver::pressure_drop() const {
+double GasSolver::pressure_drop() const { return pressure_drop(0, grid_.nx - 1); }
+
+double GasSolver::pressure_drop(int from, int to) const {
   double first = 0, last = 0;
   for (int j = 0; j < grid_.ny; ++j) {
-    first += p[grid_.cell(0, j)];
-    last += p[grid_.cell(grid_.nx - 1, j)];
+    first += p[grid_.cell(from, j)];
+    last += p[grid_.cell(to, j)];
   }
   return (first - last) / grid_.ny;
 }

@@ -246,6 +246,8 @@ class GasSolver {
   // Mean pressure of the first cell column less that of the last (Pa): the
   // drop along the pipe between those cell centres.
   double pressure_drop() const;
+  // The same between the centres of cell columns `from` and `to` (Pa).
+  double pressure_drop(int from, int to) const;
   // The axial drag the gas gave the particles over its last step (N):
   // the u equations' drag source F + K (u - u_old) (prepare_momentum),
   // summed over the faces' volumes. A fixed face (the inlet) takes none.

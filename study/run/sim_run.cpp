@@ -172,6 +172,7 @@ void write_summary(const std::string& path, const SceneParams& s, const Simulati
     j.field("pressure_window_start", g.window_from);
     j.field("pressure_drop_window_mean", g.window_pressure_drop_mean());
     j.field("pressure_drop_window_steady", sim.steady_pressure_drop_window());
+    j.field("pressure_gradient_interior_window", sim.interior_pressure_gradient_window());
     j.field("pressure_noise_window", g.window_pressure_noise());
     j.field("wall_stress_window", wall_stress_window(s, sim));
     j.field("drag_imbalance_window", sim.gas_watch().window_drag_imbalance());
@@ -452,6 +453,7 @@ SimResult run_scene(const SceneParams& s, const std::vector<ParticleInit>& parti
       r.metrics.push_back({"pressure_noise_ratio", sim.gas_watch().pressure_noise() / std::abs(mean)});
     r.metrics.push_back({"pressure_drop_window_mean", sim.gas_watch().window_pressure_drop_mean()});
     r.metrics.push_back({"pressure_drop_window_steady", sim.steady_pressure_drop_window()});
+    r.metrics.push_back({"pressure_gradient_interior_window", sim.interior_pressure_gradient_window()});
     r.metrics.push_back({"pressure_noise_window", sim.gas_watch().window_pressure_noise()});
     r.metrics.push_back({"wall_stress_window", wall_stress_window(s, sim)});
     r.metrics.push_back({"drag_imbalance_window", sim.gas_watch().window_drag_imbalance()});
