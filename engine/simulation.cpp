@@ -293,8 +293,10 @@ double Simulation::interior_pressure_gradient_window() const {
 
 // One fluid step (every fluid_dt once the gas flows): the porosity and
 // the drag of this moment go to the gas (the porosity, with
-// gas.porosity_time: end, that of the step's end), the gas advances, and
-// the particles sample the new field for the DEM sub-steps that follow.
+// gas.porosity_time: end, that of the step's end; the drag, with
+// gas.drag_reaction: conserved, with what the last step's sub-steps felt
+// beyond what the gas took for them), the gas advances, and the particles
+// sample the new field for the DEM sub-steps that follow.
 void Simulation::fluid_step() {
   const auto t0 = std::chrono::steady_clock::now();
   if (scene_.time.fluid_dt_auto) fluid_substeps_ = adaptive_fluid_substeps();

@@ -95,8 +95,6 @@ class Coupling {
   // the pressure-gradient force, and with lift the gas vorticity and the
   // lift coefficients.
   void sample_gas(Particles& p, const GasSolver& gas, bool periodic);
-  // The drag stage of a DEM step: adds beta (u - v) (and -V_p grad P, the
-  // lift forces and the fluid torque) to the particle forces.
   // After the gas step, before sample_gas: what the gas took for each
   // particle over the step, per unit time, into drag_x_start and
   // drag_y_start: beta (u_sampled - v) + beta du, du the change of the
@@ -104,8 +102,10 @@ class Coupling {
   // cells' mean. (The end columns' and the wall rows' outer half cells
   // give no face their share: gas.drag_imbalance_window.)
   void record_gas_take(Particles& p, const GasSolver& gas) const;
-  // Each particle's drag also goes into its drag sums (the first
-  // sub-step after a fluid step starts them).
+  // The drag stage of a DEM step: adds beta (u - v) (and -V_p grad P, the
+  // lift forces and the fluid torque) to the particle forces. Each
+  // particle's drag also goes into its drag sums (the first sub-step
+  // after a fluid step starts them).
   void apply_drag(Particles& p, bool first_substep = false);
   // At a fluid step, before the new sampling: the sums over the particles
   // of the axial drag of the sub-steps since the last one (N s), and of
