@@ -293,27 +293,31 @@ struct PairLoop {
 // list order, and the opposite share into the partner where own(i, j)
 // (else gather_crossing adds it); the row's sum at the row's end.
 template <bool Tangential, bool Rolling, class Own>
-[[gnu::always_inline]] inline void add_row_shares(int lo, int hi, const std::int32_t* __restrict first,
-                                                  const std::int32_t* __restrict partner, const double* __restrict sfx,
-                                                  const double* __restrict sfy, const double* __restrict stq,
-                                                  const double* __restrict sroll, double* __restrict fx,
-                                                  double* __restrict fy, double* __restrict tq,
-                                                  double* __restrict roll, Own own) {
+[[gnu::always_inline]] inline void add_rows(int lo, int hi, Particles& p, const NeighbourList& nl, Own own) {
+  const NeighbourList::PairForces& in = nl.pair_forces;
+  const std::int32_t* __restrict first = nl.first.data();
+  const std::int32_t* __restrict partner = nl.partner.data();
+  const double* __restrict sfx = in.fx.data();
+  const double* __restrict sfy = in.fy.data();
+  const double* __restrict stq = in.torque.data();
+  const double* __restrict sroll = in.rolling.data();
+  double* fx = p.fx.data();
+  double* fy = p.fy.data();
+  double* tq = p.torque.data();
+  double* roll = p.rolling_torque.data();
   for (int i = lo; i < hi; ++i) {
     double fxi = 0, fyi = 0, tqi = 0, rolli = 0;
     for (int k = first[i]; k < first[i + 1]; ++k) {
-      const double Fx = sfx[k], Fy = sfy[k];
-      fxi += Fx;
-      fyi += Fy;
-      const double T = Tangential ? stq[k] : 0.0, M = Rolling ? sroll[k] : 0.0;
-      if constexpr (Tangential) tqi += T;
-      if constexpr (Rolling) rolli += M;
+      fxi += sfx[k];
+      fyi += sfy[k];
+      if constexpr (Tangential) tqi += stq[k];
+      if constexpr (Rolling) rolli += sroll[k];
       const int j = partner[k];
       if (own(i, j)) {
-        fx[j] -= Fx;
-        fy[j] -= Fy;
-        if constexpr (Tangential) tq[j] += T;
-        if constexpr (Rolling) roll[j] += M;
+        fx[j] -= sfx[k];
+        fy[j] -= sfy[k];
+        if constexpr (Tangential) tq[j] += stq[k];
+        if constexpr (Rolling) roll[j] += sroll[k];
       }
     }
     fx[i] += fxi;
@@ -321,13 +325,6 @@ template <bool Tangential, bool Rolling, class Own>
     if constexpr (Tangential) tq[i] += tqi;
     if constexpr (Rolling) roll[i] += rolli;
   }
-}
-template <bool Tangential, bool Rolling, class Own>
-[[gnu::always_inline]] inline void add_rows(int lo, int hi, Particles& p, const NeighbourList& nl, Own own) {
-  const NeighbourList::PairForces& in = nl.pair_forces;
-  add_row_shares<Tangential, Rolling>(lo, hi, nl.first.data(), nl.partner.data(), in.fx.data(), in.fy.data(),
-                                      in.torque.data(), in.rolling.data(), p.fx.data(), p.fy.data(),
-                                      p.torque.data(), p.rolling_torque.data(), own);
 }
 
 // With threads, each takes runs of rows [lo, hi) and its particles' sums.
