@@ -41,7 +41,6 @@ class NeighbourList {
 
   std::vector<std::int32_t> first;    // size N + 1
   std::vector<std::int32_t> partner;  // size pair_count
-  std::vector<std::int32_t> row;      // size pair_count: the slot whose row lists the pair (i of partner[k])
   std::vector<double> history;        // tangential spring displacement, m
   std::vector<double> normal_force;   // N, at the last step; 0: not in contact then
   std::vector<double> tangential_force;  // N, along t, at the last step (the central tangential dashpot)
@@ -65,21 +64,21 @@ class NeighbourList {
   void set_threads(int n);
   std::vector<std::int32_t> in_first, in_pair, in_row;
 
-  // Per listed pair, what the contact loop computed this step before
-  // adding it up (kernels_impl.hpp): the force on the row's particle (N;
-  // the partner takes the opposite), the torque and rolling torque on
-  // both (N m), 0 for a pair apart; and whether the pair was left to the
-  // one-pair loop (an onset or a release within the step).
+  // Per listed pair that a threaded contact loop computes ahead (a pair
+  // crossing between two threads' runs of rows, kernels_impl.hpp): the
+  // force on the row's particle (N), the torque and rolling torque on both
+  // (N m), and which of them the pair gave (0 none, 1 force, 2 force and
+  // torques).
   // And the threads' plan for this list: run r of rows
-  // [bounds[r], bounds[r+1]), and its particles that a pair of another
-  // run's rows reaches.
+  // [bounds[r], bounds[r+1]), its rows with a crossing pair, and its
+  // particles that a crossing pair reaches.
   struct PairForces {
     std::vector<double> fx, fy, torque, rolling;
-    std::vector<std::int32_t> special;
+    std::vector<std::uint8_t> kind;
     long list = -1;  // rebuilds() when the plan was made
     int runs = 0;
     std::vector<int> bounds;
-    std::vector<std::vector<std::int32_t>> reached;
+    std::vector<std::vector<std::int32_t>> crossing_rows, reached;
     // The threaded wall loop's force of the walls on each candidate (N),
     // summed afterwards in the candidates' order.
     std::vector<double> wall_fx, wall_fy;

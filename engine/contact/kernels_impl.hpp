@@ -57,206 +57,223 @@ template <class Law, bool Central>
   return contact_force<false, false, Central>(state, law.surface, vn, 0.0, no_slip, w, central).fn;
 }
 
-// The pair loop, in two passes over the listed pairs, so that the common
-// pair needs no branch and runs in vector registers:
-//   1. each pair's force and torques from the particles' state, stored by
-//      pair (nl.pair_forces): a steady pair (apart, or in contact over the
-//      whole step) in steady_pairs, a loop GCC vectorises, and a pair with
-//      an onset or a release within the step (eq. 13's correction, the
-//      release tail) flagged there and computed alone by one_pair;
-//   2. the stored shares added to the particles in the one-thread order
-//      (add_rows): a row's pairs in list order, each pair's opposite share
-//      to its partner as it comes, the row's sum at the row's end.
-// Every pair's force is the same however the rows are cut among threads,
-// and every sum is added in the same order, so a run is the same to the
-// bit on any number of threads. (The stores also keep the compiler from
-// fusing a pair's products into the sums that take them.)
+// A pair's force or torque rounded where it stands. The compiler may fuse
+// the product that makes it into the sums that take it (FMA contraction),
+// and it does so where those sums follow (DirectSink, RunSink) and not
+// where the value is stored for later (CrossSink): the same pair would then
+// add differently on one thread and on several. An empty asm that holds the
+// value in a register is opaque to that fusion.
+[[gnu::always_inline]] inline double rounded(double v) {
+#if defined(__x86_64__)
+  asm("" : "+x"(v));
+#elif defined(__aarch64__)
+  asm("" : "+w"(v));
+#else
+  volatile double kept = v;
+  v = kept;
+#endif
+  return v;
+}
+
+// Where the pair loop puts a pair's forces, and which pairs a pass
+// computes.
+//   DirectSink (one thread): every pair, its partner's share straight into
+//   the particles' sums as the loop goes, the row's own sum at the row's
+//   end.
+//   With threads each takes a run of rows [lo, hi), and its particles'
+//   sums. A pair whose partner j is a later row of the same run is the
+//   run's own (RunSink: as DirectSink). The others (partners in another
+//   run, or before the row: the periodic seam) cross: CrossSink computes
+//   them first and stores their forces (nl.pair_forces); RunSink then adds
+//   a stored force to its row's sum in the row's order, and
+//   gather_crossing adds the partners' shares before and after the run's
+//   own, in row order. So every sum is added in DirectSink's order, and a
+//   run is the same to the bit on any number of threads.
+template <bool Tangential, bool Rolling>
+struct DirectSink {
+  double* __restrict fx;
+  double* __restrict fy;
+  double* __restrict tq;
+  double* __restrict roll;
+  static bool computes(int, int) { return true; }
+  void stored(int, double&, double&, double&, double&) const {}
+  void apart(int) const {}
+  void force(int, int j, double Fx, double Fy) const {
+    fx[j] -= Fx;
+    fy[j] -= Fy;
+  }
+  void torques(int, int j, double T, double M) const {
+    if constexpr (Tangential) tq[j] += T;
+    if constexpr (Rolling) roll[j] += M;
+  }
+  void row(int i, double Fx, double Fy, double T, double M) const {
+    fx[i] += Fx;
+    fy[i] += Fy;
+    if constexpr (Tangential) tq[i] += T;
+    if constexpr (Rolling) roll[i] += M;
+  }
+};
+
+template <bool Tangential, bool Rolling>
+struct RunSink : DirectSink<Tangential, Rolling> {
+  const NeighbourList::PairForces* in;
+  int hi;
+  bool computes(int i, int j) const { return j > i && j < hi; }
+  void stored(int k, double& fxi, double& fyi, double& tqi, double& rolli) const {
+    if (in->kind[k] == 0) return;
+    fxi += in->fx[k];
+    fyi += in->fy[k];
+    if (in->kind[k] == 2) {
+      if constexpr (Tangential) tqi += in->torque[k];
+      if constexpr (Rolling) rolli += in->rolling[k];
+    }
+  }
+};
+
+template <bool Tangential, bool Rolling>
+struct CrossSink {
+  NeighbourList::PairForces* out;
+  int hi;
+  bool computes(int i, int j) const { return !(j > i && j < hi); }
+  void stored(int, double&, double&, double&, double&) const {}
+  void apart(int k) const { out->kind[k] = 0; }
+  void force(int k, int, double Fx, double Fy) const {
+    out->kind[k] = 1;
+    out->fx[k] = Fx;
+    out->fy[k] = Fy;
+  }
+  void torques(int k, int, double T, double M) const {
+    out->kind[k] = 2;
+    if constexpr (Tangential) out->torque[k] = T;
+    if constexpr (Rolling) out->rolling[k] = M;
+  }
+  void row(int, double, double, double, double) const {}
+};
+
+// The pairs of rows [lo, hi).
 // Central: the normal dashpot sees v_n (dashpot_velocity.hpp), which needs
 // each contact's last normal force (nl.normal_force) and each particle's
 // last acceleration (p.ax_last, p.ay_last); the release tail needs the
 // former too, to know which pairs touched at the last step.
-template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic, bool Onset, bool Central>
-struct PairLoop {
-  static constexpr bool Remember = Onset || Central;
-  static constexpr bool CentralT = Central && Tangential;  // the tangential dashpot at v_t,n
+template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic, bool Onset, bool Central,
+          class Sink>
+[[gnu::always_inline]] inline void pair_rows(int lo, int hi, Particles& p, NeighbourList& nl,
+                                             const ContactContext& ctx, const Sink& sink, double& max_overlap_out,
+                                             long& sliding_out) {
+  constexpr bool Remember = Onset || Central;
+  const Law& law = *std::get_if<Law>(&ctx.pair);
+  const SurfaceCoefficients& c = law.surface;
+  const double R = ctx.radius, contact = 2.0 * R, contact2 = contact * contact;
+  const double dt = ctx.dt, length = ctx.length, half_length = 0.5 * ctx.length;
+  const OnsetWeights steady = full_step(dt);
+  const double half_dt = 0.5 * dt;
+  const double half_dt_over_m = half_dt / c.m_eff;  // speed gained per unit force over dt/2
+  const CentralConstants central_k = CentralConstants::of(law, dt);
+  const double* __restrict x = p.x.data();
+  const double* __restrict y = p.y.data();
+  const double* __restrict vx = p.vx.data();
+  const double* __restrict vy = p.vy.data();
+  const double* __restrict w = p.omega.data();
+  const std::int32_t* __restrict first = nl.first.data();
+  const std::int32_t* __restrict partner = nl.partner.data();
+  double* __restrict hist = nl.history.data();
+  double* __restrict f_last = nl.normal_force.data();
+  const double* __restrict ax_last = p.ax_last.data();
+  const double* __restrict ay_last = p.ay_last.data();
+  const double* __restrict alpha_last = p.alpha_last.data();
+  double* __restrict ft_last = nl.tangential_force.data();
+  constexpr bool CentralT = Central && Tangential;  // the tangential dashpot at v_t,n
+  double max_overlap = max_overlap_out;
+  long sliding = 0;
 
-  const Law& law;
-  const SurfaceCoefficients& c;
-  const double R, contact, contact2, dt, length, half_length, half_dt;
-  const double half_dt_over_m;  // speed gained per unit force over dt/2
-  const CentralConstants central_k;
-  const double *__restrict x, *__restrict y, *__restrict vx, *__restrict vy, *__restrict w;
-  const double *__restrict ax_last, *__restrict ay_last, *__restrict alpha_last;
-  const std::int32_t *__restrict row, *__restrict partner;
-  double *__restrict hist, *__restrict f_last, *__restrict ft_last;
-  double *__restrict out_fx, *__restrict out_fy, *__restrict out_torque, *__restrict out_rolling;
-  std::int32_t* __restrict special;
-
-  PairLoop(Particles& p, NeighbourList& nl, const ContactContext& ctx)
-      : law(*std::get_if<Law>(&ctx.pair)), c(law.surface), R(ctx.radius), contact(2.0 * R),
-        contact2(contact * contact), dt(ctx.dt), length(ctx.length), half_length(0.5 * ctx.length),
-        half_dt(0.5 * ctx.dt), half_dt_over_m(half_dt / c.m_eff), central_k(CentralConstants::of(law, dt)),
-        x(p.x.data()), y(p.y.data()), vx(p.vx.data()), vy(p.vy.data()), w(p.omega.data()),
-        ax_last(p.ax_last.data()), ay_last(p.ay_last.data()), alpha_last(p.alpha_last.data()), row(nl.row.data()),
-        partner(nl.partner.data()), hist(nl.history.data()), f_last(nl.normal_force.data()),
-        ft_last(nl.tangential_force.data()) {
-    NeighbourList::PairForces& out = nl.pair_forces;
-    const std::size_t pairs = nl.partner.size();
-    for (auto* v : {&out.fx, &out.fy, &out.torque, &out.rolling}) v->resize(pairs);
-    out.special.resize(pairs);
-    out_fx = out.fx.data();
-    out_fy = out.fy.data();
-    out_torque = out.torque.data();
-    out_rolling = out.rolling.data();
-    special = out.special.data();
-  }
-
-  // An axial distance taken across the periodic seam where that is shorter.
-  [[gnu::always_inline]] static double across_seam(double dx, double length, double half_length) {
-    if constexpr (Periodic) dx -= (dx > half_length) * length - (dx < -half_length) * length;
-    return dx;
-  }
-
-  // Whether eq. (13)'s correction times this contact's onset or release
-  // within the step (so that one_pair must take it): a separating pair is
-  // still pushed apart for the rest of the step, so its release is timed
-  // with the speed at t, not v_{n-1/2}; parting, a tangential contact is
-  // timed two steps ahead (Coulomb's falling cap may take its force off a
-  // step before the release).
-  [[gnu::always_inline]] static bool near_surface(double delta, double vn, double fn_spring, double dt,
-                                                  double push_per_force, double& push, double& vn_now) {
-    push = vn < 0 ? push_per_force * fn_spring : 0.0;
-    vn_now = vn - push;
-    return delta < std::abs(vn_now) * (Tangential && vn_now <= 0 ? 2.0 * dt : dt);
-  }
-
-  // Pass 1 over pairs [k_lo, k_hi): the steady ones' forces and state;
-  // the others flagged (Onset only), their state left for one_pair.
-  void steady_pairs(int k_lo, int k_hi, double& max_overlap_out, long& sliding_out) const {
-    // Locals, which the vectoriser knows nothing else writes (a member
-    // it would read again after every store).
-    const Law lw = law;
-    const SurfaceCoefficients sc = c;
-    const CentralConstants ck = central_k;
-    const OnsetWeights steady = full_step(dt);
-    const double radius = R, contact_2 = contact2, contact_d = contact, step = dt, push_per_force = half_dt_over_m;
-    const double L = length, half_L = half_length;
-    const double *__restrict px = x, *__restrict py = y, *__restrict pvx = vx, *__restrict pvy = vy,
-                             *__restrict pw = w;
-    const double *__restrict pax = ax_last, *__restrict pay = ay_last, *__restrict pal = alpha_last;
-    const std::int32_t *__restrict prow = row, *__restrict ppartner = partner;
-    double *__restrict phist = hist, *__restrict pf_last = f_last, *__restrict pft_last = ft_last;
-    double *__restrict ofx = out_fx, *__restrict ofy = out_fy, *__restrict otq = out_torque,
-                       *__restrict oroll = out_rolling;
-    std::int32_t* __restrict pspecial = special;
-    double max_overlap = max_overlap_out;
-    long sliding = 0;
-#pragma omp simd reduction(max : max_overlap) reduction(+ : sliding)
-    for (int k = k_lo; k < k_hi; ++k) {
-      const int i = prow[k], j = ppartner[k];
-      const double dx = across_seam(px[j] - px[i], L, half_L);
-      const double dy = py[j] - py[i];
-      const double r2 = dx * dx + dy * dy;
-      const bool touching = r2 < contact_2;
-      const double r = std::sqrt(r2);
-      const double inv_r = 1.0 / r;
-      const double nx = dx * inv_r, ny = dy * inv_r;
-      const double delta = contact_d - r;
-      const double dvx = pvx[i] - pvx[j], dvy = pvy[i] - pvy[j];
-      const double vn = dvx * nx + dvy * ny;
-      // t = z x n; the contact points move with v + omega z x (+-R n).
-      const double vt = Tangential ? (-dvx * ny + dvy * nx + radius * (pw[i] + pw[j])) : 0.0;
-      const ContactState state = lw.at(delta);
-      bool alone = false;
-      if constexpr (Onset) {
-        double push, vn_now;
-        const bool near = near_surface(delta, vn, state.fn_spring, step, push_per_force, push, vn_now);
-        const bool parted_loaded = pf_last[k] != 0.0;  // a release tail
-        alone = (touching & near) | (!touching & parted_loaded);  // no branch: the loop stays in vector registers
+  for (int i = lo; i < hi; ++i) {
+    const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], wi = w[i];
+    const double axi = Central ? ax_last[i] : 0.0, ayi = Central ? ay_last[i] : 0.0;
+    const double ali = CentralT ? alpha_last[i] : 0.0;
+    double fxi = 0, fyi = 0, tqi = 0, rolli = 0;
+    for (int k = first[i]; k < first[i + 1]; ++k) {
+      const int j = partner[k];
+      if (!sink.computes(i, j)) {
+        sink.stored(k, fxi, fyi, tqi, rolli);
+        continue;
       }
-      CentralDashpot central;
-      if constexpr (Central)
-        central = central_dashpot(vn, (pax[i] - pax[j]) * nx + (pay[i] - pay[j]) * ny, pf_last[k], ck, true);
-      // The contact points' relative tangential acceleration over the last
-      // step: (a_i - a_j) . t + R (alpha_i + alpha_j).
-      if constexpr (CentralT)
-        central_tangential(central, vt,
-                           -(pax[i] - pax[j]) * ny + (pay[i] - pay[j]) * nx + radius * (pal[i] + pal[j]),
-                           pft_last[k], ck, true);
-      double xi_t = Tangential ? phist[k] : 0.0;
-      const ContactForce f = contact_force<Tangential, Cohesion, Central>(state, sc, vn, vt, xi_t, steady, central);
-      const bool loaded = touching && !alone;
-      // Force on i: -fn n + ft t, with t = (-ny, nx); j gets the opposite.
-      // Both contact points sit at R from their centres on opposite sides,
-      // and carry opposite forces: the torques are equal, R ft each.
-      ofx[k] = loaded ? -f.fn * nx - f.ft * ny : 0.0;
-      ofy[k] = loaded ? -f.fn * ny + f.ft * nx : 0.0;
-      if constexpr (Tangential) otq[k] = loaded ? radius * f.ft : 0.0;
-      if constexpr (Rolling) oroll[k] = loaded ? rolling_resistance(sc, f.fn_spring) : 0.0;
-      // A contact that has ended takes its history with it.
-      if constexpr (Tangential) phist[k] = alone ? phist[k] : (touching ? xi_t : 0.0);
-      if constexpr (Remember) pf_last[k] = alone ? pf_last[k] : (touching ? f.fn : 0.0);
-      if constexpr (CentralT) pft_last[k] = alone ? pft_last[k] : (touching ? f.ft : 0.0);
-      if constexpr (Onset) pspecial[k] = alone ? 1 : 0;
-      max_overlap = std::max(max_overlap, loaded ? delta : 0.0);  // an overlap is positive
-      if constexpr (Tangential) sliding += loaded && f.sliding ? 1 : 0;
-    }
-    max_overlap_out = std::max(max_overlap_out, max_overlap);
-    sliding_out += sliding;
-  }
-
-  // Pass 1's other pairs, one at a time: a contact touching or releasing
-  // within the step (eq. 13's weights), or one that has just parted and
-  // still pushes over the part of the window it was in contact (the
-  // release tail).
-  void one_pair(int k, double& max_overlap, long& sliding) const {
-    const int i = row[k], j = partner[k];
-    const double dx = across_seam(x[j] - x[i], length, half_length), dy = y[j] - y[i];
-    const double r2 = dx * dx + dy * dy;
-    const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
-    const double axr = ax_last[i] - ax_last[j], ayr = ay_last[i] - ay_last[j];
-    double Fx = 0, Fy = 0, T = 0, M = 0;
-    if (r2 >= contact2) {  // parted, with a force at the last step
-      const double r = std::sqrt(r2);
-      const double nx = dx / r, ny = dy / r;
-      const double vn = dvx * nx + dvy * ny;
-      CentralDashpot central;
-      if constexpr (Central) central = central_dashpot(vn, axr * nx + ayr * ny, f_last[k], central_k, false);
-      const double fn = release_tail<Law, Central>(law, r - contact, vn, dt, central);
-      const double ft = CentralT ? release_tail_tangential(law, ft_last[k], r - contact, vn, dt) : 0.0;
-      Fx = -(fn * nx) - ft * ny;  // on i; j the opposite
-      Fy = -(fn * ny) + ft * nx;
-      if constexpr (CentralT) T = R * ft;
-      if constexpr (Tangential) hist[k] = 0.0;
-      f_last[k] = 0.0;
-      if constexpr (CentralT) ft_last[k] = 0.0;
-    } else {
+      double dx = x[j] - xi;
+      if constexpr (Periodic) dx -= (dx > half_length) * length - (dx < -half_length) * length;
+      const double dy = y[j] - yi;
+      const double r2 = dx * dx + dy * dy;
+      if (r2 >= contact2) {
+        // The contact has ended: its history goes with it (stored only when
+        // set, so that the pairs that never touch leave their lines clean).
+        if constexpr (Tangential)
+          if (hist[k] != 0.0) hist[k] = 0.0;
+        sink.apart(k);
+        if constexpr (Remember) {
+          if (f_last[k] != 0.0) {
+            if constexpr (Onset) {
+              const double r = std::sqrt(r2);
+              const double nx = dx / r, ny = dy / r;
+              const double vn = (vxi - vx[j]) * nx + (vyi - vy[j]) * ny;
+              CentralDashpot central;
+              if constexpr (Central)
+                central = central_dashpot(vn, (axi - ax_last[j]) * nx + (ayi - ay_last[j]) * ny, f_last[k],
+                                          central_k, false);
+              const double fn = release_tail<Law, Central>(law, r - contact, vn, dt, central);
+              const double ft = CentralT ? release_tail_tangential(law, ft_last[k], r - contact, vn, dt) : 0.0;
+              const double Fx = rounded(-(fn * nx) - ft * ny), Fy = rounded(-(fn * ny) + ft * nx);  // on i; j the opposite
+              fxi += Fx;
+              fyi += Fy;
+              sink.force(k, j, Fx, Fy);
+              if constexpr (CentralT) {
+                const double T = rounded(R * ft);
+                tqi += T;
+                sink.torques(k, j, T, 0.0);
+              }
+            }
+            f_last[k] = 0.0;
+            if constexpr (CentralT) ft_last[k] = 0.0;
+          }
+        }
+        continue;
+      }
       const double r = std::sqrt(r2);
       const double inv_r = 1.0 / r;
       const double nx = dx * inv_r, ny = dy * inv_r;
       const double delta = contact - r;
       max_overlap = std::max(max_overlap, delta);
+      const double dvx = vxi - vx[j], dvy = vyi - vy[j];
       const double vn = dvx * nx + dvy * ny;
-      const double vt = Tangential ? (-dvx * ny + dvy * nx + R * (w[i] + w[j])) : 0.0;
+      // t = z x n; the contact points move with v + omega z x (+-R n).
+      const double vt = Tangential ? (-dvx * ny + dvy * nx + R * (wi + w[j])) : 0.0;
       const ContactState state = law.at(delta);
-      OnsetWeights weights = full_step(dt);
-      double push, vn_now;
-      near_surface(delta, vn, state.fn_spring, dt, half_dt_over_m, push, vn_now);
-      const double e = time_to_surface(dx, dy, push * nx - dvx, push * ny - dvy, contact2);
-      if (vn_now > 0 || e < half_dt) {  // a release later than dt/2 is the next step's
-        weights = onset_weights<Law::spring_onset_quarters, Law::dashpot_onset_quarters>(e, dt);
-        weights.touch = vn_now > 0;
-      }
-      if (vn_now <= 0) {
-        weights.release = e;
-        weights.spring_power = 0.25 * Law::spring_onset_quarters;
+      OnsetWeights weights = steady;
+      if constexpr (Onset) {
+        // A separating pair is still pushed apart for the rest of the
+        // step: its release is timed with the speed at t, not v_{n-1/2}.
+        const double push = vn < 0 ? half_dt_over_m * state.fn_spring : 0.0;
+        const double vn_now = vn - push;
+        // Parting, a tangential contact is timed two steps ahead: Coulomb's
+        // falling cap may take its force off a step before the release.
+        if (delta < std::abs(vn_now) * (Tangential && vn_now <= 0 ? 2.0 * dt : dt)) {
+          const double e = time_to_surface(dx, dy, push * nx - dvx, push * ny - dvy, contact2);
+          if (vn_now > 0 || e < half_dt) {  // a release later than dt/2 is the next step's
+            weights = onset_weights<Law::spring_onset_quarters, Law::dashpot_onset_quarters>(e, dt);
+            weights.touch = vn_now > 0;
+          }
+          if (vn_now <= 0) {
+            weights.release = e;
+            weights.spring_power = 0.25 * Law::spring_onset_quarters;
+          }
+        }
       }
       CentralDashpot central;
       if constexpr (Central)
-        central = central_dashpot(vn, axr * nx + ayr * ny, f_last[k], central_k, weights.dashpot == 1.0);
+        central = central_dashpot(vn, (axi - ax_last[j]) * nx + (ayi - ay_last[j]) * ny, f_last[k], central_k,
+                                  weights.dashpot == 1.0);
+      // The contact points' relative tangential acceleration over the last
+      // step: (a_i - a_j) . t + R (alpha_i + alpha_j).
       if constexpr (CentralT)
-        central_tangential(central, vt, -axr * ny + ayr * nx + R * (alpha_last[i] + alpha_last[j]), ft_last[k],
-                           central_k, weights.dashpot == 1.0);
+        central_tangential(central, vt, -(axi - ax_last[j]) * ny + (ayi - ay_last[j]) * nx + R * (ali + alpha_last[j]),
+                           ft_last[k], central_k, weights.dashpot == 1.0);
       double xi_t = 0.0;
       if constexpr (Tangential) xi_t = hist[k];
       const ContactForce f = contact_force<Tangential, Cohesion, Central>(state, c, vn, vt, xi_t, weights, central);
@@ -266,74 +283,30 @@ struct PairLoop {
         hist[k] = xi_t;
         sliding += f.sliding;
       }
-      Fx = -f.fn * nx - f.ft * ny;
-      Fy = -f.fn * ny + f.ft * nx;
-      if constexpr (Tangential) T = R * f.ft;
-      if constexpr (Rolling) M = rolling_resistance(c, f.fn_spring);
+      // Force on i: -fn n + ft t, with t = (-ny, nx); j gets the opposite.
+      const double Fx = rounded(-f.fn * nx - f.ft * ny);
+      const double Fy = rounded(-f.fn * ny + f.ft * nx);
+      fxi += Fx;
+      fyi += Fy;
+      sink.force(k, j, Fx, Fy);
+      // Both contact points sit at R from their centres on opposite sides,
+      // and carry opposite forces: the torques are equal, R ft each.
+      const double T = Tangential ? rounded(R * f.ft) : 0.0;
+      const double M = Rolling ? rounded(rolling_resistance(c, f.fn_spring)) : 0.0;
+      if constexpr (Tangential) tqi += T;
+      if constexpr (Rolling) rolli += M;
+      if constexpr (Tangential || Rolling) sink.torques(k, j, T, M);
     }
-    out_fx[k] = Fx;
-    out_fy[k] = Fy;
-    if constexpr (Tangential) out_torque[k] = T;
-    if constexpr (Rolling) out_rolling[k] = M;
+    sink.row(i, fxi, fyi, tqi, rolli);
   }
-
-  // Pass 1 over the pairs of rows [lo, hi). Called, not inlined, by the
-  // one-thread and the threaded loop alike, so that both run the same
-  // instructions (see wall_contacts' run).
-  [[gnu::noinline]] void compute(int lo, int hi, const NeighbourList& nl, double& max_overlap, long& sliding) const {
-    const int k_lo = nl.first[lo], k_hi = nl.first[hi];
-    steady_pairs(k_lo, k_hi, max_overlap, sliding);
-    if constexpr (Onset)
-      for (int k = k_lo; k < k_hi; ++k)
-        if (special[k]) one_pair(k, max_overlap, sliding);
-  }
-};
-
-// Pass 2 over rows [lo, hi): each row's stored shares into its sum, in
-// list order, and the opposite share into the partner where own(i, j)
-// (else gather_crossing adds it); the row's sum at the row's end.
-template <bool Tangential, bool Rolling, class Own>
-[[gnu::always_inline]] inline void add_rows(int lo, int hi, Particles& p, const NeighbourList& nl, Own own) {
-  const NeighbourList::PairForces& in = nl.pair_forces;
-  const std::int32_t* __restrict first = nl.first.data();
-  const std::int32_t* __restrict partner = nl.partner.data();
-  const double* __restrict sfx = in.fx.data();
-  const double* __restrict sfy = in.fy.data();
-  const double* __restrict stq = in.torque.data();
-  const double* __restrict sroll = in.rolling.data();
-  double* fx = p.fx.data();
-  double* fy = p.fy.data();
-  double* tq = p.torque.data();
-  double* roll = p.rolling_torque.data();
-  for (int i = lo; i < hi; ++i) {
-    double fxi = 0, fyi = 0, tqi = 0, rolli = 0;
-    for (int k = first[i]; k < first[i + 1]; ++k) {
-      fxi += sfx[k];
-      fyi += sfy[k];
-      if constexpr (Tangential) tqi += stq[k];
-      if constexpr (Rolling) rolli += sroll[k];
-      const int j = partner[k];
-      if (own(i, j)) {
-        fx[j] -= sfx[k];
-        fy[j] -= sfy[k];
-        if constexpr (Tangential) tq[j] += stq[k];
-        if constexpr (Rolling) roll[j] += sroll[k];
-      }
-    }
-    fx[i] += fxi;
-    fy[i] += fyi;
-    if constexpr (Tangential) tq[i] += tqi;
-    if constexpr (Rolling) roll[i] += rolli;
-  }
+  max_overlap_out = max_overlap;
+  sliding_out += sliding;
 }
 
-// With threads, each takes runs of rows [lo, hi) and its particles' sums.
-// A pair whose partner j is a later row of the same run is the run's own:
-// add_rows gives j its share. The others cross (partners in another run,
-// or before the row: the periodic seam): gather_crossing adds the
-// partners' shares of those before and after the run's own, in row order
-// (Before: the rows before the run; else those after each particle's own),
-// so that every sum is added in the one-thread order.
+// The crossing pairs' shares of the reached particles of run [lo, hi):
+// those of rows before the run, added before the run's own pairs (Before),
+// or those of rows after each particle's own (the periodic seam's), after
+// them.
 template <bool Tangential, bool Rolling, bool Before>
 void gather_crossing(const std::vector<std::int32_t>& reached, int lo, Particles& p, const NeighbourList& nl) {
   const NeighbourList::PairForces& in = nl.pair_forces;
@@ -346,24 +319,37 @@ void gather_crossing(const std::vector<std::int32_t>& reached, int lo, Particles
     }
     for (; s < e; ++s) {
       const int k = nl.in_pair[s];
+      if (in.kind[k] == 0) continue;
       p.fx[m] -= in.fx[k];
       p.fy[m] -= in.fy[k];
-      if constexpr (Tangential) p.torque[m] += in.torque[k];
-      if constexpr (Rolling) p.rolling_torque[m] += in.rolling[k];
+      if (in.kind[k] == 2) {
+        if constexpr (Tangential) p.torque[m] += in.torque[k];
+        if constexpr (Rolling) p.rolling_torque[m] += in.rolling[k];
+      }
     }
   }
 }
 
-// Run [lo, hi)'s part of the plan (NeighbourList::PairForces): its
-// particles that a crossing pair reaches.
-inline void plan_run(const NeighbourList& nl, int lo, int hi, std::vector<std::int32_t>& reached) {
+// Run [lo, hi)'s part of the plan (NeighbourList::PairForces): its rows with a
+// crossing pair, and its particles that a crossing pair reaches.
+inline void plan_run(const NeighbourList& nl, int lo, int hi, std::vector<std::int32_t>& crossing_rows,
+                     std::vector<std::int32_t>& reached) {
+  crossing_rows.clear();
   reached.clear();
-  for (int i = lo; i < hi; ++i)
+  for (int i = lo; i < hi; ++i) {
+    for (int k = nl.first[i]; k < nl.first[i + 1]; ++k) {
+      const int j = nl.partner[k];
+      if (!(j > i && j < hi)) {
+        crossing_rows.push_back(i);
+        break;
+      }
+    }
     for (int s = nl.in_first[i]; s < nl.in_first[i + 1]; ++s)
       if (nl.in_row[s] < lo || nl.in_row[s] > i) {
         reached.push_back(i);
         break;
       }
+  }
 }
 
 // Runs of rows a thread's share of the pairs is cut into.
@@ -372,19 +358,21 @@ constexpr int kRunsPerThread = 8;
 template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic, bool Onset, bool Central>
 void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch) {
   const int n = static_cast<int>(p.size());
-  const PairLoop<Law, Tangential, Cohesion, Rolling, Periodic, Onset, Central> loop(p, nl, ctx);
   if (ctx.threads <= 1) {
-    loop.compute(0, n, nl, watch.max_overlap, watch.sliding_contacts);
-    add_rows<Tangential, Rolling>(0, n, p, nl, [](int, int) { return true; });
+    const DirectSink<Tangential, Rolling> sink{p.fx.data(), p.fy.data(), p.torque.data(), p.rolling_torque.data()};
+    pair_rows<Law, Tangential, Cohesion, Rolling, Periodic, Onset, Central>(0, n, p, nl, ctx, sink, watch.max_overlap,
+                                                                            watch.sliding_contacts);
     return;
   }
   // Threads: the rows are cut into runs holding about equal shares of the
-  // pairs, planned once a list; the threads take runs as they come free (a
-  // core that runs slower, as a shared one may, then takes fewer). The
-  // sums do not depend on how the rows are cut or who takes which run; max
-  // and integer sums do not depend on the order.
+  // pairs (see DirectSink), planned once a list; the threads take runs as
+  // they come free (a core that runs slower, as a shared one may, then
+  // takes fewer). The sums do not depend on how the rows are cut or who
+  // takes which run; max and integer sums do not depend on the order.
   NeighbourList::PairForces& out = nl.pair_forces;
   const std::size_t pairs = nl.partner.size();
+  for (auto* v : {&out.fx, &out.fy, &out.torque, &out.rolling}) v->resize(pairs);
+  out.kind.resize(pairs);
   const int runs = kRunsPerThread * ctx.threads;
   const bool replan = out.list != nl.rebuilds() || out.runs != runs;
   if (replan) {
@@ -397,6 +385,7 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
           static_cast<int>(std::lower_bound(nl.first.begin(), nl.first.end() - 1, target) - nl.first.begin());
     }
     out.bounds[0] = 0;
+    out.crossing_rows.resize(runs);
     out.reached.resize(runs);
   }
   double max_overlap = watch.max_overlap;
@@ -408,14 +397,21 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
 #pragma omp for schedule(dynamic, 1)
     for (int r = 0; r < runs; ++r) {
       const int lo = out.bounds[r], hi = out.bounds[r + 1];
-      if (replan) plan_run(nl, lo, hi, out.reached[r]);
-      loop.compute(lo, hi, nl, mo, sl);
-    }  // the implied barrier: every pair is stored
+      if (replan) plan_run(nl, lo, hi, out.crossing_rows[r], out.reached[r]);
+      const CrossSink<Tangential, Rolling> cross{&out, hi};
+      for (const int i : out.crossing_rows[r])
+        pair_rows<Law, Tangential, Cohesion, Rolling, Periodic, Onset, Central>(i, i + 1, p, nl, ctx, cross, mo, sl);
+    }  // the implied barrier: every crossing pair is stored
 #pragma omp for schedule(dynamic, 1)
     for (int r = 0; r < runs; ++r) {
       const int lo = out.bounds[r], hi = out.bounds[r + 1];
       gather_crossing<Tangential, Rolling, true>(out.reached[r], lo, p, nl);
-      add_rows<Tangential, Rolling>(lo, hi, p, nl, [hi](int i, int j) { return j > i && j < hi; });
+      RunSink<Tangential, Rolling> own;
+      static_cast<DirectSink<Tangential, Rolling>&>(own) = {p.fx.data(), p.fy.data(), p.torque.data(),
+                                                            p.rolling_torque.data()};
+      own.in = &out;
+      own.hi = hi;
+      pair_rows<Law, Tangential, Cohesion, Rolling, Periodic, Onset, Central>(lo, hi, p, nl, ctx, own, mo, sl);
       gather_crossing<Tangential, Rolling, false>(out.reached[r], lo, p, nl);
     }
     max_overlap = std::max(max_overlap, mo);
@@ -616,39 +612,31 @@ void wall_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
     if constexpr (Rolling) p.rolling_torque[i] += roll;
     return std::pair{fx, fy};
   };
-  const std::vector<std::int32_t>& candidates = nl.wall_candidates;
-  const std::uint8_t* reach = nl.wall_reach.data();
-  std::vector<double>& fxs = nl.pair_forces.wall_fx;
-  std::vector<double>& fys = nl.pair_forces.wall_fy;
-  const long count = static_cast<long>(candidates.size());
-  fxs.resize(count);
-  fys.resize(count);
-  // Candidates [lo, hi), the walls' force on each kept for the total. One
-  // routine for one thread and for several, called and not inlined into
-  // either: two inlined copies of the same code may round differently (the
-  // compiler orders or fuses their products each its own way), and a run
-  // on two threads would then not repeat the run on one
-  // (tests/threads_test.cpp, with rough walls).
-  const auto run = [&](long lo, long hi, double& max_overlap, long& sliding) __attribute__((noinline)) {
-    for (long c = lo; c < hi; ++c) std::tie(fxs[c], fys[c]) = candidate(candidates[c], reach[c], max_overlap, sliding);
-  };
   double max_overlap = watch.max_overlap;
   long sliding = 0;
-  if (ctx.threads <= 1) {
-    run(0, count, max_overlap, sliding);
-  } else {
-    // Each candidate is its own.
-#pragma omp parallel num_threads(ctx.threads) reduction(max : max_overlap) reduction(+ : sliding)
-    {
-      const long t = omp_get_thread_num(), threads = omp_get_num_threads();
-      run(count * t / threads, count * (t + 1) / threads, max_overlap, sliding);
-    }
-  }
-  // The walls' total in the candidates' order.
   double wall_fx = 0, wall_fy = 0;
-  for (long c = 0; c < count; ++c) {
-    wall_fx += fxs[c];
-    wall_fy += fys[c];
+  const std::vector<std::int32_t>& candidates = nl.wall_candidates;
+  const std::uint8_t* reach = nl.wall_reach.data();
+  if (ctx.threads <= 1) {
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      const auto [fx, fy] = candidate(candidates[c], reach[c], max_overlap, sliding);
+      wall_fx += fx;
+      wall_fy += fy;
+    }
+  } else {
+    // Each candidate is its own; the walls' total is summed afterwards in
+    // the candidates' order, as above.
+    std::vector<double>& fxs = nl.pair_forces.wall_fx;
+    std::vector<double>& fys = nl.pair_forces.wall_fy;
+    const long count = static_cast<long>(candidates.size());
+    fxs.resize(count);
+    fys.resize(count);
+#pragma omp parallel for num_threads(ctx.threads) reduction(max : max_overlap) reduction(+ : sliding) schedule(static)
+    for (long c = 0; c < count; ++c) std::tie(fxs[c], fys[c]) = candidate(candidates[c], reach[c], max_overlap, sliding);
+    for (long c = 0; c < count; ++c) {
+      wall_fx += fxs[c];
+      wall_fy += fys[c];
+    }
   }
   watch.max_overlap = max_overlap;
   watch.sliding_contacts += sliding;
