@@ -8,3 +8,16 @@ target_link_libraries(pneumap_engine PUBLIC Eigen3::Eigen)
 # same on every run).
 find_package(OpenMP REQUIRED)
 target_link_libraries(pneumap_engine PUBLIC OpenMP::OpenMP_CXX)
+# The contact kernels: the math functions never report through errno here
+# (nothing reads it), and a sqrt that might would keep the pair loop's sqrt
+# out of vector registers (kernels_impl.hpp, steady_pairs).
+set(PNEUMAP_KERNEL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/contact/kernels_linear.cpp
+                           ${CMAKE_CURRENT_SOURCE_DIR}/contact/kernels_hertz.cpp)
+set(PNEUMAP_KERNEL_OPTIONS -fno-math-errno)
+# The pair loop gathers each pair's two particles: on this project's
+# AVX-512 machine its 4-lane form ran 3.9 ns a pair and the 8-lane 4.7
+# (bench/README.md, "The pair loop in vector registers").
+if(PNEUMAP_NATIVE AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  list(APPEND PNEUMAP_KERNEL_OPTIONS -mprefer-vector-width=256)
+endif()
+set_source_files_properties(${PNEUMAP_KERNEL_SOURCES} PROPERTIES COMPILE_OPTIONS "${PNEUMAP_KERNEL_OPTIONS}")

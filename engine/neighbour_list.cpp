@@ -139,6 +139,7 @@ void NeighbourList::build_pairs(const Particles& p) {
   const double half_length = 0.5 * length_;
   first.resize(n + 1);
   partner.clear();
+  row.clear();
   // Forward half stencil: the own cell (later slots only) and four of the
   // eight neighbours, so each pair is met once.
   static constexpr int stencil[4][2] = {{0, 1}, {1, -1}, {1, 0}, {1, 1}};
@@ -152,7 +153,10 @@ void NeighbourList::build_pairs(const Particles& p) {
           double dx = p.x[j] - xi;
           if (periodic_) dx -= (dx > half_length) * length_ - (dx < -half_length) * length_;
           const double dy = p.y[j] - yi;
-          if (dx * dx + dy * dy < cut2) partner.push_back(j);
+          if (dx * dx + dy * dy < cut2) {
+            partner.push_back(j);
+            row.push_back(i);
+          }
         };
         for (int j = i + 1; j < cell_start_[c + 1]; ++j) visit(j);
         for (const auto& s : stencil) {
@@ -239,7 +243,11 @@ void NeighbourList::checkpoint(StateArchive& a) {
   a.section("neighbours");
   a.io(first), a.io(partner), a.io(history), a.io(normal_force), a.io(tangential_force), a.io(wall_candidates), a.io(wall_reach);
   a.io(x_built_), a.io(y_built_), a.io(rebuilds_);
+  a.io(pair_forces.touching);  // it picks the contact loop (kernels_impl.hpp)
   if (a.loading()) {
+    row.resize(partner.size());
+    for (std::size_t i = 0; i + 1 < first.size(); ++i)
+      std::fill(row.begin() + first[i], row.begin() + first[i + 1], static_cast<std::int32_t>(i));
     pair_forces.list = -1;  // the threaded loop plans this list again
     if (threads_ > 1 && !first.empty()) build_incoming();
   }

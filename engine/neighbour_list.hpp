@@ -41,6 +41,7 @@ class NeighbourList {
 
   std::vector<std::int32_t> first;    // size N + 1
   std::vector<std::int32_t> partner;  // size pair_count
+  std::vector<std::int32_t> row;      // size pair_count: the slot whose row lists the pair (i of partner[k])
   std::vector<double> history;        // tangential spring displacement, m
   std::vector<double> normal_force;   // N, at the last step; 0: not in contact then
   std::vector<double> tangential_force;  // N, along t, at the last step (the central tangential dashpot)
@@ -64,17 +65,23 @@ class NeighbourList {
   void set_threads(int n);
   std::vector<std::int32_t> in_first, in_pair, in_row;
 
-  // Per listed pair that a threaded contact loop computes ahead (a pair
-  // crossing between two threads' runs of rows, kernels_impl.hpp): the
-  // force on the row's particle (N), the torque and rolling torque on both
-  // (N m), and which of them the pair gave (0 none, 1 force, 2 force and
-  // torques).
+  // Per listed pair, what the contact loop computed this step before
+  // adding it up (kernels_impl.hpp): the force on the row's particle (N;
+  // the partner takes the opposite), the torque and rolling torque on
+  // both (N m), and which of them the pair gave (0 none, 1 force, 2 force
+  // and torques). The loop for sparse lists stores only the pairs that
+  // cross between two threads' runs of rows; the one for dense lists
+  // stores every pair, and flags those it left to the one-pair loop (an
+  // onset or a release within the step). touching: the pairs in contact
+  // at the last step, which picks the loop.
   // And the threads' plan for this list: run r of rows
   // [bounds[r], bounds[r+1]), its rows with a crossing pair, and its
   // particles that a crossing pair reaches.
   struct PairForces {
     std::vector<double> fx, fy, torque, rolling;
     std::vector<std::uint8_t> kind;
+    std::vector<std::int32_t> special;
+    long touching = 0;
     long list = -1;  // rebuilds() when the plan was made
     int runs = 0;
     std::vector<int> bounds;

@@ -92,7 +92,7 @@ struct CentralConstants {
 // the last step (m/s^2); f_last: this contact's normal force then (N, 0 for
 // a new contact); full_step: the contact's dashpot weight is 1 (no onset
 // or release within the step).
-inline CentralDashpot central_dashpot(double vn, double arel, double f_last, const CentralConstants& k,
+[[gnu::always_inline]] inline CentralDashpot central_dashpot(double vn, double arel, double f_last, const CentralConstants& k,
                                       bool full_step) {
   return {vn + k.half_dt * (arel + f_last * k.inv_m), k.half_dt_over_m, full_step ? k.steady_inverse : 0.0};
 }
@@ -101,7 +101,7 @@ inline CentralDashpot central_dashpot(double vn, double arel, double f_last, con
 // t; at_rel, their relative tangential acceleration over the last step;
 // ft_last, this contact's tangential force then (N, along t on the first
 // body; 0 for a new contact).
-inline void central_tangential(CentralDashpot& c, double vt, double at_rel, double ft_last, const CentralConstants& k,
+[[gnu::always_inline]] inline void central_tangential(CentralDashpot& c, double vt, double at_rel, double ft_last, const CentralConstants& k,
                                bool full_step) {
   c.tangential_base = vt + k.half_dt * (at_rel - ft_last * k.inv_mt);
   c.half_dt_over_mt = k.half_dt_over_mt;

@@ -75,8 +75,294 @@ template <class Law, bool Central>
   return v;
 }
 
-// Where the pair loop puts a pair's forces, and which pairs a pass
-// computes.
+// Two pair loops; pair_contacts (below) picks one a step by the share of
+// the listed pairs in contact at the last step (kDenseShare).
+//
+// The dense loop (dense_pair_contacts), in two passes over the listed
+// pairs, so that the common pair needs no branch and runs in vector
+// registers:
+//   1. each pair's force and torques from the particles' state, stored by
+//      pair (nl.pair_forces): a steady pair (apart, or in contact over the
+//      whole step) in steady_pairs, a loop GCC vectorises, and a pair with
+//      an onset or a release within the step (eq. 13's correction, the
+//      release tail) flagged there and computed alone by one_pair;
+//   2. the stored shares added to the particles in the one-thread order
+//      (add_rows): a row's pairs in list order, each pair's opposite share
+//      to its partner as it comes, the row's sum at the row's end.
+// Every pair's force is the same however the rows are cut among threads,
+// and every sum is added in the same order, so a run is the same to the
+// bit on any number of threads. (The stores also keep the compiler from
+// fusing a pair's products into the sums that take them.)
+// Central: the normal dashpot sees v_n (dashpot_velocity.hpp), which needs
+// each contact's last normal force (nl.normal_force) and each particle's
+// last acceleration (p.ax_last, p.ay_last); the release tail needs the
+// former too, to know which pairs touched at the last step.
+template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic, bool Onset, bool Central>
+struct PairLoop {
+  static constexpr bool Remember = Onset || Central;
+  static constexpr bool CentralT = Central && Tangential;  // the tangential dashpot at v_t,n
+
+  const Law& law;
+  const SurfaceCoefficients& c;
+  const double R, contact, contact2, dt, length, half_length, half_dt;
+  const double half_dt_over_m;  // speed gained per unit force over dt/2
+  const CentralConstants central_k;
+  const double *__restrict x, *__restrict y, *__restrict vx, *__restrict vy, *__restrict w;
+  const double *__restrict ax_last, *__restrict ay_last, *__restrict alpha_last;
+  const std::int32_t *__restrict row, *__restrict partner;
+  double *__restrict hist, *__restrict f_last, *__restrict ft_last;
+  double *__restrict out_fx, *__restrict out_fy, *__restrict out_torque, *__restrict out_rolling;
+  std::int32_t* __restrict special;
+
+  PairLoop(Particles& p, NeighbourList& nl, const ContactContext& ctx)
+      : law(*std::get_if<Law>(&ctx.pair)), c(law.surface), R(ctx.radius), contact(2.0 * R),
+        contact2(contact * contact), dt(ctx.dt), length(ctx.length), half_length(0.5 * ctx.length),
+        half_dt(0.5 * ctx.dt), half_dt_over_m(half_dt / c.m_eff), central_k(CentralConstants::of(law, dt)),
+        x(p.x.data()), y(p.y.data()), vx(p.vx.data()), vy(p.vy.data()), w(p.omega.data()),
+        ax_last(p.ax_last.data()), ay_last(p.ay_last.data()), alpha_last(p.alpha_last.data()), row(nl.row.data()),
+        partner(nl.partner.data()), hist(nl.history.data()), f_last(nl.normal_force.data()),
+        ft_last(nl.tangential_force.data()) {
+    NeighbourList::PairForces& out = nl.pair_forces;
+    const std::size_t pairs = nl.partner.size();
+    for (auto* v : {&out.fx, &out.fy, &out.torque, &out.rolling}) v->resize(pairs);
+    out.special.resize(pairs);
+    out.kind.resize(pairs);
+    out_fx = out.fx.data();
+    out_fy = out.fy.data();
+    out_torque = out.torque.data();
+    out_rolling = out.rolling.data();
+    special = out.special.data();
+  }
+
+  // An axial distance taken across the periodic seam where that is shorter.
+  [[gnu::always_inline]] static double across_seam(double dx, double length, double half_length) {
+    if constexpr (Periodic) dx -= (dx > half_length) * length - (dx < -half_length) * length;
+    return dx;
+  }
+
+  // Whether eq. (13)'s correction times this contact's onset or release
+  // within the step (so that one_pair must take it): a separating pair is
+  // still pushed apart for the rest of the step, so its release is timed
+  // with the speed at t, not v_{n-1/2}; parting, a tangential contact is
+  // timed two steps ahead (Coulomb's falling cap may take its force off a
+  // step before the release).
+  [[gnu::always_inline]] static bool near_surface(double delta, double vn, double fn_spring, double dt,
+                                                  double push_per_force, double& push, double& vn_now) {
+    push = vn < 0 ? push_per_force * fn_spring : 0.0;
+    vn_now = vn - push;
+    return delta < std::abs(vn_now) * (Tangential && vn_now <= 0 ? 2.0 * dt : dt);
+  }
+
+  // Pass 1 over pairs [k_lo, k_hi): the steady ones' forces and state;
+  // the others flagged (Onset only), their state left for one_pair.
+  void steady_pairs(int k_lo, int k_hi, double& max_overlap_out, long& sliding_out, long& touching_out) const {
+    // Locals, which the vectoriser knows nothing else writes (a member
+    // it would read again after every store).
+    const Law lw = law;
+    const SurfaceCoefficients sc = c;
+    const CentralConstants ck = central_k;
+    const OnsetWeights steady = full_step(dt);
+    const double radius = R, contact_2 = contact2, contact_d = contact, step = dt, push_per_force = half_dt_over_m;
+    const double L = length, half_L = half_length;
+    const double *__restrict px = x, *__restrict py = y, *__restrict pvx = vx, *__restrict pvy = vy,
+                             *__restrict pw = w;
+    const double *__restrict pax = ax_last, *__restrict pay = ay_last, *__restrict pal = alpha_last;
+    const std::int32_t *__restrict prow = row, *__restrict ppartner = partner;
+    double *__restrict phist = hist, *__restrict pf_last = f_last, *__restrict pft_last = ft_last;
+    double *__restrict ofx = out_fx, *__restrict ofy = out_fy, *__restrict otq = out_torque,
+                       *__restrict oroll = out_rolling;
+    std::int32_t* __restrict pspecial = special;
+    double max_overlap = max_overlap_out;
+    long sliding = 0, touching_count = 0;
+#pragma omp simd reduction(max : max_overlap) reduction(+ : sliding, touching_count)
+    for (int k = k_lo; k < k_hi; ++k) {
+      const int i = prow[k], j = ppartner[k];
+      const double dx = across_seam(px[j] - px[i], L, half_L);
+      const double dy = py[j] - py[i];
+      const double r2 = dx * dx + dy * dy;
+      const bool touching = r2 < contact_2;
+      const double r = std::sqrt(r2);
+      const double inv_r = 1.0 / r;
+      const double nx = dx * inv_r, ny = dy * inv_r;
+      const double delta = contact_d - r;
+      const double dvx = pvx[i] - pvx[j], dvy = pvy[i] - pvy[j];
+      const double vn = dvx * nx + dvy * ny;
+      // t = z x n; the contact points move with v + omega z x (+-R n).
+      const double vt = Tangential ? (-dvx * ny + dvy * nx + radius * (pw[i] + pw[j])) : 0.0;
+      const ContactState state = lw.at(delta);
+      bool alone = false;
+      if constexpr (Onset) {
+        double push, vn_now;
+        const bool near = near_surface(delta, vn, state.fn_spring, step, push_per_force, push, vn_now);
+        const bool parted_loaded = pf_last[k] != 0.0;  // a release tail
+        alone = (touching & near) | (!touching & parted_loaded);  // no branch: the loop stays in vector registers
+      }
+      CentralDashpot central;
+      if constexpr (Central)
+        central = central_dashpot(vn, (pax[i] - pax[j]) * nx + (pay[i] - pay[j]) * ny, pf_last[k], ck, true);
+      // The contact points' relative tangential acceleration over the last
+      // step: (a_i - a_j) . t + R (alpha_i + alpha_j).
+      if constexpr (CentralT)
+        central_tangential(central, vt,
+                           -(pax[i] - pax[j]) * ny + (pay[i] - pay[j]) * nx + radius * (pal[i] + pal[j]),
+                           pft_last[k], ck, true);
+      double xi_t = Tangential ? phist[k] : 0.0;
+      const ContactForce f = contact_force<Tangential, Cohesion, Central>(state, sc, vn, vt, xi_t, steady, central);
+      const bool loaded = touching && !alone;
+      // Force on i: -fn n + ft t, with t = (-ny, nx); j gets the opposite.
+      // Both contact points sit at R from their centres on opposite sides,
+      // and carry opposite forces: the torques are equal, R ft each.
+      ofx[k] = loaded ? -f.fn * nx - f.ft * ny : 0.0;
+      ofy[k] = loaded ? -f.fn * ny + f.ft * nx : 0.0;
+      if constexpr (Tangential) otq[k] = loaded ? radius * f.ft : 0.0;
+      if constexpr (Rolling) oroll[k] = loaded ? rolling_resistance(sc, f.fn_spring) : 0.0;
+      // A contact that has ended takes its history with it.
+      if constexpr (Tangential) phist[k] = alone ? phist[k] : (touching ? xi_t : 0.0);
+      if constexpr (Remember) pf_last[k] = alone ? pf_last[k] : (touching ? f.fn : 0.0);
+      if constexpr (CentralT) pft_last[k] = alone ? pft_last[k] : (touching ? f.ft : 0.0);
+      if constexpr (Onset) pspecial[k] = alone ? 1 : 0;
+      max_overlap = std::max(max_overlap, loaded ? delta : 0.0);  // an overlap is positive
+      if constexpr (Tangential) sliding += loaded && f.sliding ? 1 : 0;
+      touching_count += touching ? 1 : 0;
+    }
+    max_overlap_out = std::max(max_overlap_out, max_overlap);
+    sliding_out += sliding;
+    touching_out += touching_count;
+  }
+
+  // Pass 1's other pairs, one at a time: a contact touching or releasing
+  // within the step (eq. 13's weights), or one that has just parted and
+  // still pushes over the part of the window it was in contact (the
+  // release tail).
+  void one_pair(int k, double& max_overlap, long& sliding) const {
+    const int i = row[k], j = partner[k];
+    const double dx = across_seam(x[j] - x[i], length, half_length), dy = y[j] - y[i];
+    const double r2 = dx * dx + dy * dy;
+    const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
+    const double axr = ax_last[i] - ax_last[j], ayr = ay_last[i] - ay_last[j];
+    double Fx = 0, Fy = 0, T = 0, M = 0;
+    if (r2 >= contact2) {  // parted, with a force at the last step
+      const double r = std::sqrt(r2);
+      const double nx = dx / r, ny = dy / r;
+      const double vn = dvx * nx + dvy * ny;
+      CentralDashpot central;
+      if constexpr (Central) central = central_dashpot(vn, axr * nx + ayr * ny, f_last[k], central_k, false);
+      const double fn = release_tail<Law, Central>(law, r - contact, vn, dt, central);
+      const double ft = CentralT ? release_tail_tangential(law, ft_last[k], r - contact, vn, dt) : 0.0;
+      Fx = -(fn * nx) - ft * ny;  // on i; j the opposite
+      Fy = -(fn * ny) + ft * nx;
+      if constexpr (CentralT) T = R * ft;
+      if constexpr (Tangential) hist[k] = 0.0;
+      f_last[k] = 0.0;
+      if constexpr (CentralT) ft_last[k] = 0.0;
+    } else {
+      const double r = std::sqrt(r2);
+      const double inv_r = 1.0 / r;
+      const double nx = dx * inv_r, ny = dy * inv_r;
+      const double delta = contact - r;
+      max_overlap = std::max(max_overlap, delta);
+      const double vn = dvx * nx + dvy * ny;
+      const double vt = Tangential ? (-dvx * ny + dvy * nx + R * (w[i] + w[j])) : 0.0;
+      const ContactState state = law.at(delta);
+      OnsetWeights weights = full_step(dt);
+      double push, vn_now;
+      near_surface(delta, vn, state.fn_spring, dt, half_dt_over_m, push, vn_now);
+      const double e = time_to_surface(dx, dy, push * nx - dvx, push * ny - dvy, contact2);
+      if (vn_now > 0 || e < half_dt) {  // a release later than dt/2 is the next step's
+        weights = onset_weights<Law::spring_onset_quarters, Law::dashpot_onset_quarters>(e, dt);
+        weights.touch = vn_now > 0;
+      }
+      if (vn_now <= 0) {
+        weights.release = e;
+        weights.spring_power = 0.25 * Law::spring_onset_quarters;
+      }
+      CentralDashpot central;
+      if constexpr (Central)
+        central = central_dashpot(vn, axr * nx + ayr * ny, f_last[k], central_k, weights.dashpot == 1.0);
+      if constexpr (CentralT)
+        central_tangential(central, vt, -axr * ny + ayr * nx + R * (alpha_last[i] + alpha_last[j]), ft_last[k],
+                           central_k, weights.dashpot == 1.0);
+      double xi_t = 0.0;
+      if constexpr (Tangential) xi_t = hist[k];
+      const ContactForce f = contact_force<Tangential, Cohesion, Central>(state, c, vn, vt, xi_t, weights, central);
+      if constexpr (Remember) f_last[k] = f.fn;
+      if constexpr (CentralT) ft_last[k] = f.ft;
+      if constexpr (Tangential) {
+        hist[k] = xi_t;
+        sliding += f.sliding;
+      }
+      Fx = -f.fn * nx - f.ft * ny;
+      Fy = -f.fn * ny + f.ft * nx;
+      if constexpr (Tangential) T = R * f.ft;
+      if constexpr (Rolling) M = rolling_resistance(c, f.fn_spring);
+    }
+    out_fx[k] = Fx;
+    out_fy[k] = Fy;
+    if constexpr (Tangential) out_torque[k] = T;
+    if constexpr (Rolling) out_rolling[k] = M;
+  }
+
+  // Pass 1 over the pairs of rows [lo, hi). Called, not inlined, by the
+  // one-thread and the threaded loop alike, so that both run the same
+  // instructions (see wall_contacts' run).
+  [[gnu::noinline]] void compute(int lo, int hi, NeighbourList& nl, double& max_overlap, long& sliding,
+                                 long& touching) const {
+    const int k_lo = nl.first[lo], k_hi = nl.first[hi];
+    steady_pairs(k_lo, k_hi, max_overlap, sliding, touching);
+    // Every pair stored: gather_crossing adds each (kind 2), zeros too.
+    std::fill(nl.pair_forces.kind.begin() + k_lo, nl.pair_forces.kind.begin() + k_hi, std::uint8_t{2});
+    if constexpr (Onset)
+      for (int k = k_lo; k < k_hi; ++k)
+        if (special[k]) one_pair(k, max_overlap, sliding);
+  }
+};
+
+// Pass 2 over rows [lo, hi): each row's stored shares into its sum, in
+// list order, and the opposite share into the partner where own(i, j)
+// (else gather_crossing adds it); the row's sum at the row's end.
+template <bool Tangential, bool Rolling, class Own>
+[[gnu::always_inline]] inline void add_row_shares(int lo, int hi, const std::int32_t* __restrict first,
+                                                  const std::int32_t* __restrict partner, const double* __restrict sfx,
+                                                  const double* __restrict sfy, const double* __restrict stq,
+                                                  const double* __restrict sroll, double* __restrict fx,
+                                                  double* __restrict fy, double* __restrict tq,
+                                                  double* __restrict roll, Own own) {
+  for (int i = lo; i < hi; ++i) {
+    double fxi = 0, fyi = 0, tqi = 0, rolli = 0;
+    for (int k = first[i]; k < first[i + 1]; ++k) {
+      const double Fx = sfx[k], Fy = sfy[k];
+      fxi += Fx;
+      fyi += Fy;
+      const double T = Tangential ? stq[k] : 0.0, M = Rolling ? sroll[k] : 0.0;
+      if constexpr (Tangential) tqi += T;
+      if constexpr (Rolling) rolli += M;
+      const int j = partner[k];
+      if (own(i, j)) {
+        fx[j] -= Fx;
+        fy[j] -= Fy;
+        if constexpr (Tangential) tq[j] += T;
+        if constexpr (Rolling) roll[j] += M;
+      }
+    }
+    fx[i] += fxi;
+    fy[i] += fyi;
+    if constexpr (Tangential) tq[i] += tqi;
+    if constexpr (Rolling) roll[i] += rolli;
+  }
+}
+
+template <bool Tangential, bool Rolling, class Own>
+[[gnu::always_inline]] inline void add_rows(int lo, int hi, Particles& p, const NeighbourList& nl, Own own) {
+  const NeighbourList::PairForces& in = nl.pair_forces;
+  add_row_shares<Tangential, Rolling>(lo, hi, nl.first.data(), nl.partner.data(), in.fx.data(), in.fy.data(),
+                                      in.torque.data(), in.rolling.data(), p.fx.data(), p.fy.data(),
+                                      p.torque.data(), p.rolling_torque.data(), own);
+}
+
+// The sparse loop (sparse_pair_contacts): one pass that leaves a pair apart
+// at the distance test, for lists whose pairs are nearly all apart (a
+// suspension), where the dense loop's full work on every pair costs more.
+// Where it puts a pair's forces, and which pairs a pass computes.
 //   DirectSink (one thread): every pair, its partner's share straight into
 //   the particles' sums as the loop goes, the row's own sum at the row's
 //   end.
@@ -159,7 +445,7 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic
           class Sink>
 [[gnu::always_inline]] inline void pair_rows(int lo, int hi, Particles& p, NeighbourList& nl,
                                              const ContactContext& ctx, const Sink& sink, double& max_overlap_out,
-                                             long& sliding_out) {
+                                             long& sliding_out, long& touching_out) {
   constexpr bool Remember = Onset || Central;
   const Law& law = *std::get_if<Law>(&ctx.pair);
   const SurfaceCoefficients& c = law.surface;
@@ -235,6 +521,7 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic
         }
         continue;
       }
+      ++touching_out;
       const double r = std::sqrt(r2);
       const double inv_r = 1.0 / r;
       const double nx = dx * inv_r, ny = dy * inv_r;
@@ -356,12 +643,13 @@ inline void plan_run(const NeighbourList& nl, int lo, int hi, std::vector<std::i
 constexpr int kRunsPerThread = 8;
 
 template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic, bool Onset, bool Central>
-void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch) {
+void sparse_pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch,
+                          long& touching) {
   const int n = static_cast<int>(p.size());
   if (ctx.threads <= 1) {
     const DirectSink<Tangential, Rolling> sink{p.fx.data(), p.fy.data(), p.torque.data(), p.rolling_torque.data()};
     pair_rows<Law, Tangential, Cohesion, Rolling, Periodic, Onset, Central>(0, n, p, nl, ctx, sink, watch.max_overlap,
-                                                                            watch.sliding_contacts);
+                                                                            watch.sliding_contacts, touching);
     return;
   }
   // Threads: the rows are cut into runs holding about equal shares of the
@@ -390,17 +678,17 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
   }
   double max_overlap = watch.max_overlap;
   long sliding = 0;
-#pragma omp parallel num_threads(ctx.threads) reduction(max : max_overlap) reduction(+ : sliding)
+#pragma omp parallel num_threads(ctx.threads) reduction(max : max_overlap) reduction(+ : sliding, touching)
   {
     double mo = watch.max_overlap;
-    long sl = 0;
+    long sl = 0, tc = 0;
 #pragma omp for schedule(dynamic, 1)
     for (int r = 0; r < runs; ++r) {
       const int lo = out.bounds[r], hi = out.bounds[r + 1];
       if (replan) plan_run(nl, lo, hi, out.crossing_rows[r], out.reached[r]);
       const CrossSink<Tangential, Rolling> cross{&out, hi};
       for (const int i : out.crossing_rows[r])
-        pair_rows<Law, Tangential, Cohesion, Rolling, Periodic, Onset, Central>(i, i + 1, p, nl, ctx, cross, mo, sl);
+        pair_rows<Law, Tangential, Cohesion, Rolling, Periodic, Onset, Central>(i, i + 1, p, nl, ctx, cross, mo, sl, tc);
     }  // the implied barrier: every crossing pair is stored
 #pragma omp for schedule(dynamic, 1)
     for (int r = 0; r < runs; ++r) {
@@ -411,14 +699,97 @@ void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
                                                             p.rolling_torque.data()};
       own.in = &out;
       own.hi = hi;
-      pair_rows<Law, Tangential, Cohesion, Rolling, Periodic, Onset, Central>(lo, hi, p, nl, ctx, own, mo, sl);
+      pair_rows<Law, Tangential, Cohesion, Rolling, Periodic, Onset, Central>(lo, hi, p, nl, ctx, own, mo, sl, tc);
       gather_crossing<Tangential, Rolling, false>(out.reached[r], lo, p, nl);
     }
     max_overlap = std::max(max_overlap, mo);
     sliding += sl;
+    touching += tc;
   }
   watch.max_overlap = max_overlap;
   watch.sliding_contacts += sliding;
+}
+
+template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic, bool Onset, bool Central>
+void dense_pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch,
+                         long& touching) {
+  const int n = static_cast<int>(p.size());
+  const PairLoop<Law, Tangential, Cohesion, Rolling, Periodic, Onset, Central> loop(p, nl, ctx);
+  if (ctx.threads <= 1) {
+    loop.compute(0, n, nl, watch.max_overlap, watch.sliding_contacts, touching);
+    add_rows<Tangential, Rolling>(0, n, p, nl, [](int, int) { return true; });
+    return;
+  }
+  // Threads: the rows are cut into runs holding about equal shares of the
+  // pairs, planned once a list; the threads take runs as they come free (a
+  // core that runs slower, as a shared one may, then takes fewer). The
+  // sums do not depend on how the rows are cut or who takes which run; max
+  // and integer sums do not depend on the order.
+  NeighbourList::PairForces& out = nl.pair_forces;
+  const std::size_t pairs = nl.partner.size();
+  const int runs = kRunsPerThread * ctx.threads;
+  const bool replan = out.list != nl.rebuilds() || out.runs != runs;
+  if (replan) {
+    out.list = nl.rebuilds();
+    out.runs = runs;
+    out.bounds.assign(runs + 1, n);
+    for (int r = 0; r < runs; ++r) {
+      const auto target = static_cast<std::int32_t>(pairs * r / runs);
+      out.bounds[r] =
+          static_cast<int>(std::lower_bound(nl.first.begin(), nl.first.end() - 1, target) - nl.first.begin());
+    }
+    out.bounds[0] = 0;
+    out.crossing_rows.resize(runs);
+    out.reached.resize(runs);
+  }
+  double max_overlap = watch.max_overlap;
+  long sliding = 0;
+#pragma omp parallel num_threads(ctx.threads) reduction(max : max_overlap) reduction(+ : sliding, touching)
+  {
+    double mo = watch.max_overlap;
+    long sl = 0, tc = 0;
+#pragma omp for schedule(dynamic, 1)
+    for (int r = 0; r < runs; ++r) {
+      const int lo = out.bounds[r], hi = out.bounds[r + 1];
+      if (replan) plan_run(nl, lo, hi, out.crossing_rows[r], out.reached[r]);
+      loop.compute(lo, hi, nl, mo, sl, tc);
+    }  // the implied barrier: every pair is stored
+#pragma omp for schedule(dynamic, 1)
+    for (int r = 0; r < runs; ++r) {
+      const int lo = out.bounds[r], hi = out.bounds[r + 1];
+      gather_crossing<Tangential, Rolling, true>(out.reached[r], lo, p, nl);
+      add_rows<Tangential, Rolling>(lo, hi, p, nl, [hi](int i, int j) { return j > i && j < hi; });
+      gather_crossing<Tangential, Rolling, false>(out.reached[r], lo, p, nl);
+    }
+    max_overlap = std::max(max_overlap, mo);
+    sliding += sl;
+    touching += tc;
+  }
+  watch.max_overlap = max_overlap;
+  watch.sliding_contacts += sliding;
+}
+
+// The share of the listed pairs in contact at the last step from which the
+// pair loop takes every pair in vector registers (dense_pair_contacts);
+// below it nearly every listed pair is apart, and the loop that leaves a
+// pair apart at the distance test (sparse_pair_contacts) is cheaper. Set
+// by a study of 0 to 0.5 on a settling bed and a dispersed coupled run
+// (bench/README.md, "Two pair loops"): from 0.05 to 0.2 both are within
+// 3 % of their fastest. The choice is the same on every thread (the count
+// is the whole list's, checkpointed), and each loop is the same to the bit
+// on any number of them.
+constexpr double kDenseShare = 0.1;
+
+template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic, bool Onset, bool Central>
+void pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch) {
+  NeighbourList::PairForces& out = nl.pair_forces;
+  const bool dense = static_cast<double>(out.touching) >= kDenseShare * static_cast<double>(nl.partner.size());
+  long touching = 0;
+  if (dense)
+    dense_pair_contacts<Law, Tangential, Cohesion, Rolling, Periodic, Onset, Central>(p, nl, ctx, watch, touching);
+  else
+    sparse_pair_contacts<Law, Tangential, Cohesion, Rolling, Periodic, Onset, Central>(p, nl, ctx, watch, touching);
+  out.touching = touching;
 }
 
 // One wall, flat, with outward normal (nx, ny) from the particle into the
@@ -612,31 +983,39 @@ void wall_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, C
     if constexpr (Rolling) p.rolling_torque[i] += roll;
     return std::pair{fx, fy};
   };
-  double max_overlap = watch.max_overlap;
-  long sliding = 0;
-  double wall_fx = 0, wall_fy = 0;
   const std::vector<std::int32_t>& candidates = nl.wall_candidates;
   const std::uint8_t* reach = nl.wall_reach.data();
+  std::vector<double>& fxs = nl.pair_forces.wall_fx;
+  std::vector<double>& fys = nl.pair_forces.wall_fy;
+  const long count = static_cast<long>(candidates.size());
+  fxs.resize(count);
+  fys.resize(count);
+  // Candidates [lo, hi), the walls' force on each kept for the total. One
+  // routine for one thread and for several, called and not inlined into
+  // either: two inlined copies of the same code may round differently (the
+  // compiler orders or fuses their products each its own way), and a run
+  // on two threads would then not repeat the run on one
+  // (tests/threads_test.cpp, with rough walls).
+  const auto run = [&](long lo, long hi, double& max_overlap, long& sliding) __attribute__((noinline)) {
+    for (long c = lo; c < hi; ++c) std::tie(fxs[c], fys[c]) = candidate(candidates[c], reach[c], max_overlap, sliding);
+  };
+  double max_overlap = watch.max_overlap;
+  long sliding = 0;
   if (ctx.threads <= 1) {
-    for (std::size_t c = 0; c < candidates.size(); ++c) {
-      const auto [fx, fy] = candidate(candidates[c], reach[c], max_overlap, sliding);
-      wall_fx += fx;
-      wall_fy += fy;
-    }
+    run(0, count, max_overlap, sliding);
   } else {
-    // Each candidate is its own; the walls' total is summed afterwards in
-    // the candidates' order, as above.
-    std::vector<double>& fxs = nl.pair_forces.wall_fx;
-    std::vector<double>& fys = nl.pair_forces.wall_fy;
-    const long count = static_cast<long>(candidates.size());
-    fxs.resize(count);
-    fys.resize(count);
-#pragma omp parallel for num_threads(ctx.threads) reduction(max : max_overlap) reduction(+ : sliding) schedule(static)
-    for (long c = 0; c < count; ++c) std::tie(fxs[c], fys[c]) = candidate(candidates[c], reach[c], max_overlap, sliding);
-    for (long c = 0; c < count; ++c) {
-      wall_fx += fxs[c];
-      wall_fy += fys[c];
+    // Each candidate is its own.
+#pragma omp parallel num_threads(ctx.threads) reduction(max : max_overlap) reduction(+ : sliding)
+    {
+      const long t = omp_get_thread_num(), threads = omp_get_num_threads();
+      run(count * t / threads, count * (t + 1) / threads, max_overlap, sliding);
     }
+  }
+  // The walls' total in the candidates' order.
+  double wall_fx = 0, wall_fy = 0;
+  for (long c = 0; c < count; ++c) {
+    wall_fx += fxs[c];
+    wall_fy += fys[c];
   }
   watch.max_overlap = max_overlap;
   watch.sliding_contacts += sliding;
