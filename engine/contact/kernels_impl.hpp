@@ -470,7 +470,7 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic
   double* __restrict ft_last = nl.tangential_force.data();
   constexpr bool CentralT = Central && Tangential;  // the tangential dashpot at v_t,n
   double max_overlap = max_overlap_out;
-  long sliding = 0;
+  long sliding = 0, touching = 0;
 
   for (int i = lo; i < hi; ++i) {
     const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], wi = w[i];
@@ -521,7 +521,7 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic
         }
         continue;
       }
-      ++touching_out;
+      ++touching;
       const double r = std::sqrt(r2);
       const double inv_r = 1.0 / r;
       const double nx = dx * inv_r, ny = dy * inv_r;
@@ -588,6 +588,7 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic
   }
   max_overlap_out = max_overlap;
   sliding_out += sliding;
+  touching_out += touching;
 }
 
 // The crossing pairs' shares of the reached particles of run [lo, hi):
@@ -642,6 +643,26 @@ inline void plan_run(const NeighbourList& nl, int lo, int hi, std::vector<std::i
 // Runs of rows a thread's share of the pairs is cut into.
 constexpr int kRunsPerThread = 8;
 
+// The threads' runs of rows for this list (NeighbourList::PairForces),
+// each holding about an equal share of the pairs, cut once a list; true
+// when cut anew, so that each run plans its part (plan_run).
+inline bool cut_into_runs(NeighbourList& nl, int n, int runs) {
+  NeighbourList::PairForces& out = nl.pair_forces;
+  if (out.list == nl.rebuilds() && out.runs == runs) return false;
+  const std::size_t pairs = nl.partner.size();
+  out.list = nl.rebuilds();
+  out.runs = runs;
+  out.bounds.assign(runs + 1, n);
+  for (int r = 0; r < runs; ++r) {
+    const auto target = static_cast<std::int32_t>(pairs * r / runs);
+    out.bounds[r] = static_cast<int>(std::lower_bound(nl.first.begin(), nl.first.end() - 1, target) - nl.first.begin());
+  }
+  out.bounds[0] = 0;
+  out.crossing_rows.resize(runs);
+  out.reached.resize(runs);
+  return true;
+}
+
 template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic, bool Onset, bool Central>
 void sparse_pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& ctx, ContactWatch& watch,
                           long& touching) {
@@ -662,20 +683,7 @@ void sparse_pair_contacts(Particles& p, NeighbourList& nl, const ContactContext&
   for (auto* v : {&out.fx, &out.fy, &out.torque, &out.rolling}) v->resize(pairs);
   out.kind.resize(pairs);
   const int runs = kRunsPerThread * ctx.threads;
-  const bool replan = out.list != nl.rebuilds() || out.runs != runs;
-  if (replan) {
-    out.list = nl.rebuilds();
-    out.runs = runs;
-    out.bounds.assign(runs + 1, n);
-    for (int r = 0; r < runs; ++r) {
-      const auto target = static_cast<std::int32_t>(pairs * r / runs);
-      out.bounds[r] =
-          static_cast<int>(std::lower_bound(nl.first.begin(), nl.first.end() - 1, target) - nl.first.begin());
-    }
-    out.bounds[0] = 0;
-    out.crossing_rows.resize(runs);
-    out.reached.resize(runs);
-  }
+  const bool replan = cut_into_runs(nl, n, runs);
   double max_overlap = watch.max_overlap;
   long sliding = 0;
 #pragma omp parallel num_threads(ctx.threads) reduction(max : max_overlap) reduction(+ : sliding, touching)
@@ -720,28 +728,11 @@ void dense_pair_contacts(Particles& p, NeighbourList& nl, const ContactContext& 
     add_rows<Tangential, Rolling>(0, n, p, nl, [](int, int) { return true; });
     return;
   }
-  // Threads: the rows are cut into runs holding about equal shares of the
-  // pairs, planned once a list; the threads take runs as they come free (a
-  // core that runs slower, as a shared one may, then takes fewer). The
-  // sums do not depend on how the rows are cut or who takes which run; max
-  // and integer sums do not depend on the order.
+  // Threads: the runs of sparse_pair_contacts, every pair of a run computed
+  // first, then each run's sums added as the one-thread loop adds them.
   NeighbourList::PairForces& out = nl.pair_forces;
-  const std::size_t pairs = nl.partner.size();
   const int runs = kRunsPerThread * ctx.threads;
-  const bool replan = out.list != nl.rebuilds() || out.runs != runs;
-  if (replan) {
-    out.list = nl.rebuilds();
-    out.runs = runs;
-    out.bounds.assign(runs + 1, n);
-    for (int r = 0; r < runs; ++r) {
-      const auto target = static_cast<std::int32_t>(pairs * r / runs);
-      out.bounds[r] =
-          static_cast<int>(std::lower_bound(nl.first.begin(), nl.first.end() - 1, target) - nl.first.begin());
-    }
-    out.bounds[0] = 0;
-    out.crossing_rows.resize(runs);
-    out.reached.resize(runs);
-  }
+  const bool replan = cut_into_runs(nl, n, runs);
   double max_overlap = watch.max_overlap;
   long sliding = 0;
 #pragma omp parallel num_threads(ctx.threads) reduction(max : max_overlap) reduction(+ : sliding, touching)
