@@ -16,7 +16,7 @@ set(PNEUMAP_KERNEL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/contact/kernels_linear.cp
 set(PNEUMAP_KERNEL_OPTIONS -fno-math-errno)
 # The pair loop gathers each pair's two particles: on this project's
 # AVX-512 machine its 4-lane form ran 3.9 ns a pair and the 8-lane 4.7
-# (bench/README.md, "The pair loop in vector registers").
+# (bench/README.md, "The pair loop in vector registers, tried").
 if(PNEUMAP_NATIVE AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   list(APPEND PNEUMAP_KERNEL_OPTIONS -mprefer-vector-width=256)
 endif()
