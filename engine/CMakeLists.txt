@@ -9,11 +9,15 @@ target_link_libraries(pneumap_engine PUBLIC Eigen3::Eigen)
 find_package(OpenMP REQUIRED)
 target_link_libraries(pneumap_engine PUBLIC OpenMP::OpenMP_CXX)
 # The contact kernels: the math functions never report through errno here
-# (nothing reads it), and a sqrt that might would keep the pair loop's sqrt
-# out of vector registers (kernels_impl.hpp, steady_pairs).
+# (nothing reads it), and a sqrt that might would keep the dense pair
+# loop's sqrt out of vector registers (kernels_impl.hpp, steady_pairs).
+# Without errno the sparse loop's body was packed into vector registers
+# straight-line (SLP), which made it 8-10 % slower on a suspension
+# (bench/README.md, "Two pair loops"); the dense loop is vectorised as a
+# loop, which that option leaves alone.
 set(PNEUMAP_KERNEL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/contact/kernels_linear.cpp
                            ${CMAKE_CURRENT_SOURCE_DIR}/contact/kernels_hertz.cpp)
-set(PNEUMAP_KERNEL_OPTIONS -fno-math-errno)
+set(PNEUMAP_KERNEL_OPTIONS -fno-math-errno -fno-tree-slp-vectorize)
 # The pair loop gathers each pair's two particles: on this project's
 # AVX-512 machine its 4-lane form ran 3.9 ns a pair and the 8-lane 4.7
 # (bench/README.md, "The pair loop in vector registers, tried").
