@@ -75,6 +75,27 @@ template <class Law, bool Central>
   return v;
 }
 
+// An axial distance taken across the periodic seam where that is shorter.
+template <bool Periodic>
+[[gnu::always_inline]] inline double across_seam(double dx, double length, double half_length) {
+  if constexpr (Periodic) dx -= (dx > half_length) * length - (dx < -half_length) * length;
+  return dx;
+}
+
+// Whether eq. (13)'s correction times this contact's onset or release
+// within the step (both pair loops): a separating pair is still pushed
+// apart for the rest of the step, so its release is timed with the speed
+// at t, not v_{n-1/2} (push, vn_now); parting, a tangential contact is
+// timed two steps ahead (Coulomb's falling cap may take its force off a
+// step before the release).
+template <bool Tangential>
+[[gnu::always_inline]] inline bool near_surface(double delta, double vn, double fn_spring, double dt,
+                                                double push_per_force, double& push, double& vn_now) {
+  push = vn < 0 ? push_per_force * fn_spring : 0.0;
+  vn_now = vn - push;
+  return delta < std::abs(vn_now) * (Tangential && vn_now <= 0 ? 2.0 * dt : dt);
+}
+
 // Two pair loops; pair_contacts (below) picks one a step by the share of
 // the listed pairs in contact at the last step (kDenseShare).
 //
@@ -134,25 +155,6 @@ struct PairLoop {
     special = out.special.data();
   }
 
-  // An axial distance taken across the periodic seam where that is shorter.
-  [[gnu::always_inline]] static double across_seam(double dx, double length, double half_length) {
-    if constexpr (Periodic) dx -= (dx > half_length) * length - (dx < -half_length) * length;
-    return dx;
-  }
-
-  // Whether eq. (13)'s correction times this contact's onset or release
-  // within the step (so that one_pair must take it): a separating pair is
-  // still pushed apart for the rest of the step, so its release is timed
-  // with the speed at t, not v_{n-1/2}; parting, a tangential contact is
-  // timed two steps ahead (Coulomb's falling cap may take its force off a
-  // step before the release).
-  [[gnu::always_inline]] static bool near_surface(double delta, double vn, double fn_spring, double dt,
-                                                  double push_per_force, double& push, double& vn_now) {
-    push = vn < 0 ? push_per_force * fn_spring : 0.0;
-    vn_now = vn - push;
-    return delta < std::abs(vn_now) * (Tangential && vn_now <= 0 ? 2.0 * dt : dt);
-  }
-
   // Pass 1 over pairs [k_lo, k_hi): the steady ones' forces and state;
   // the others flagged (Onset only), their state left for one_pair.
   void steady_pairs(int k_lo, int k_hi, double& max_overlap_out, long& sliding_out, long& touching_out) const {
@@ -177,7 +179,7 @@ struct PairLoop {
 #pragma omp simd reduction(max : max_overlap) reduction(+ : sliding, touching_count)
     for (int k = k_lo; k < k_hi; ++k) {
       const int i = prow[k], j = ppartner[k];
-      const double dx = across_seam(px[j] - px[i], L, half_L);
+      const double dx = across_seam<Periodic>(px[j] - px[i], L, half_L);
       const double dy = py[j] - py[i];
       const double r2 = dx * dx + dy * dy;
       const bool touching = r2 < contact_2;
@@ -193,7 +195,7 @@ struct PairLoop {
       bool alone = false;
       if constexpr (Onset) {
         double push, vn_now;
-        const bool near = near_surface(delta, vn, state.fn_spring, step, push_per_force, push, vn_now);
+        const bool near = near_surface<Tangential>(delta, vn, state.fn_spring, step, push_per_force, push, vn_now);
         const bool parted_loaded = pf_last[k] != 0.0;  // a release tail
         alone = (touching & near) | (!touching & parted_loaded);  // no branch: the loop stays in vector registers
       }
@@ -236,7 +238,7 @@ struct PairLoop {
   // release tail).
   void one_pair(int k, double& max_overlap, long& sliding) const {
     const int i = row[k], j = partner[k];
-    const double dx = across_seam(x[j] - x[i], length, half_length), dy = y[j] - y[i];
+    const double dx = across_seam<Periodic>(x[j] - x[i], length, half_length), dy = y[j] - y[i];
     const double r2 = dx * dx + dy * dy;
     const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
     const double axr = ax_last[i] - ax_last[j], ayr = ay_last[i] - ay_last[j];
@@ -266,7 +268,7 @@ struct PairLoop {
       const ContactState state = law.at(delta);
       OnsetWeights weights = full_step(dt);
       double push, vn_now;
-      near_surface(delta, vn, state.fn_spring, dt, half_dt_over_m, push, vn_now);
+      near_surface<Tangential>(delta, vn, state.fn_spring, dt, half_dt_over_m, push, vn_now);
       const double e = time_to_surface(dx, dy, push * nx - dvx, push * ny - dvy, contact2);
       if (vn_now > 0 || e < half_dt) {  // a release later than dt/2 is the next step's
         weights = onset_weights<Law::spring_onset_quarters, Law::dashpot_onset_quarters>(e, dt);
@@ -483,8 +485,7 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic
         sink.stored(k, fxi, fyi, tqi, rolli);
         continue;
       }
-      double dx = x[j] - xi;
-      if constexpr (Periodic) dx -= (dx > half_length) * length - (dx < -half_length) * length;
+      const double dx = across_seam<Periodic>(x[j] - xi, length, half_length);
       const double dy = y[j] - yi;
       const double r2 = dx * dx + dy * dy;
       if (r2 >= contact2) {
@@ -534,13 +535,8 @@ template <class Law, bool Tangential, bool Cohesion, bool Rolling, bool Periodic
       const ContactState state = law.at(delta);
       OnsetWeights weights = steady;
       if constexpr (Onset) {
-        // A separating pair is still pushed apart for the rest of the
-        // step: its release is timed with the speed at t, not v_{n-1/2}.
-        const double push = vn < 0 ? half_dt_over_m * state.fn_spring : 0.0;
-        const double vn_now = vn - push;
-        // Parting, a tangential contact is timed two steps ahead: Coulomb's
-        // falling cap may take its force off a step before the release.
-        if (delta < std::abs(vn_now) * (Tangential && vn_now <= 0 ? 2.0 * dt : dt)) {
+        double push, vn_now;
+        if (near_surface<Tangential>(delta, vn, state.fn_spring, dt, half_dt_over_m, push, vn_now)) {
           const double e = time_to_surface(dx, dy, push * nx - dvx, push * ny - dvy, contact2);
           if (vn_now > 0 || e < half_dt) {  // a release later than dt/2 is the next step's
             weights = onset_weights<Law::spring_onset_quarters, Law::dashpot_onset_quarters>(e, dt);
